@@ -7,14 +7,17 @@
 namespace bumpview::core {
 
 SourceFile::SourceFile(std::string path, std::string text)
-    : path_{std::move(path)}, text_{std::move(text)} {}
+    : path_{std::move(path)}, text_{std::move(text)}, view_{text_} {}
+
+SourceFile::SourceFile(std::string path, std::string_view text, std::shared_ptr<const void> storage)
+    : path_{std::move(path)}, view_{text}, storage_{std::move(storage)} {}
 
 LineColumn SourceFile::lineColumn(std::uint32_t offset) const {
-    BUMPVIEW_ASSERT(offset <= text_.size(), "core::SourceFile::lineColumn(): offset past the end");
+    BUMPVIEW_ASSERT(offset <= view_.size(), "core::SourceFile::lineColumn(): offset past the end");
     if (lineStarts_.empty()) {
         lineStarts_.push_back(0);
-        for (std::uint32_t i = 0; i < text_.size(); ++i)
-            if (text_[i] == '\n') lineStarts_.push_back(i + 1);
+        for (std::uint32_t i = 0; i < view_.size(); ++i)
+            if (view_[i] == '\n') lineStarts_.push_back(i + 1);
     }
     const auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), offset);
     const auto line = static_cast<std::uint32_t>(it - lineStarts_.begin());
@@ -25,6 +28,11 @@ SourceManager::SourceManager() { files_.emplace_back(); }
 
 std::uint32_t SourceManager::add(std::string path, std::string text) {
     files_.push_back(std::make_unique<SourceFile>(std::move(path), std::move(text)));
+    return static_cast<std::uint32_t>(files_.size() - 1);
+}
+
+std::uint32_t SourceManager::add(std::string path, std::string_view text, std::shared_ptr<const void> storage) {
+    files_.push_back(std::make_unique<SourceFile>(std::move(path), text, std::move(storage)));
     return static_cast<std::uint32_t>(files_.size() - 1);
 }
 

@@ -26,14 +26,20 @@ struct LineColumn {
 class SourceFile {
 public:
     SourceFile(std::string path, std::string text);
+    /// Text held elsewhere (e.g. a read-only file mapping); `storage` keeps it alive as long as this file.
+    SourceFile(std::string path, std::string_view text, std::shared_ptr<const void> storage);
+    SourceFile(const SourceFile&) = delete;
+    SourceFile& operator=(const SourceFile&) = delete;
     const std::string& path() const { return path_; }
-    std::string_view text() const { return text_; }
+    std::string_view text() const { return view_; }
     /// Expects: offset <= text().size(). The line-start table is built on first use.
     LineColumn lineColumn(std::uint32_t offset) const;
 
 private:
     std::string path_;
     std::string text_;
+    std::string_view view_;
+    std::shared_ptr<const void> storage_;
     mutable std::vector<std::uint32_t> lineStarts_;
 };
 
@@ -43,6 +49,8 @@ public:
     SourceManager();
     /// Returns the new file's id (never 0).
     std::uint32_t add(std::string path, std::string text);
+    /// Same, for text kept alive by `storage` (see SourceFile).
+    std::uint32_t add(std::string path, std::string_view text, std::shared_ptr<const void> storage);
     /// Expects: id was returned by add().
     const SourceFile& file(std::uint32_t id) const;
     std::size_t size() const { return files_.size() - 1; }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -67,11 +68,12 @@ std::vector<glm::vec4> readColors(const nodes::Node* color);
 /// The texture-coordinate sets of a texCoord node (TextureCoordinate,
 /// TextureCoordinateGenerator, MultiTextureCoordinate). Explicit points are
 /// indexed by point when `explicitByPoint`, else through the soup's
-/// cornerTexCoord. An unsupported generator mode falls back to `fallback` (which
-/// is indexed by point) with a warning. Empty when `texCoord` is null or has no sets.
+/// cornerTexCoord. An unsupported generator mode falls back to `fallback()` (which
+/// is indexed by point; called only then) with a warning. Empty when `texCoord` is
+/// null or has no sets.
 std::vector<TexCoordSet> readTexCoordSets(const BuildContext& context, const nodes::Node* texCoord,
                                           const std::vector<glm::vec3>& points, bool explicitByPoint,
-                                          const std::vector<glm::vec2>& fallback);
+                                          const std::function<std::vector<glm::vec2>()>& fallback);
 
 /// The default texture mapping of IndexedFaceSet and the composed sets
 /// (ISO/IEC 19775-1 §13.3.6): S along the longest bounding-box side, T along the

@@ -99,10 +99,11 @@ Attributes readAttributesInto(const BuildContext& context, PolygonSoup& soup, Po
         }
     }
     if (context.texCoordSets > 0) {
-        const std::vector<glm::vec2> fallback = boundingBoxTexCoords(points.values);
+        // The default mapping is computed only when something falls back to it.
+        const auto fallback = [&points] { return boundingBoxTexCoords(points.values); };
         soup.texCoordSets =
             readTexCoordSets(context, context.child("texCoord"), points.values, explicitTexCoordsByPoint, fallback);
-        if (soup.texCoordSets.empty()) soup.texCoordSets.push_back({fallback, true});
+        if (soup.texCoordSets.empty()) soup.texCoordSets.push_back({fallback(), true});
     }
     soup.points = std::move(points.values);
     soup.ccw = context.field<nodes::SFBool>("ccw", true);
@@ -131,6 +132,10 @@ MeshData buildIndexedFaceSet(const BuildContext& context) {
     const bool indexedTexCoords =
         std::any_of(soup.texCoordSets.begin(), soup.texCoordSets.end(), [](const TexCoordSet& s) { return !s.byPoint; });
     soup.cornerPoint.reserve(coordIndex.size());
+    if (a.normals) soup.cornerNormal.reserve(coordIndex.size());
+    if (a.tangents) soup.cornerTangent.reserve(coordIndex.size());
+    if (a.colors) soup.cornerColor.reserve(coordIndex.size());
+    if (indexedTexCoords) soup.cornerTexCoord.reserve(coordIndex.size());
 
     FaceChecker checker{context, soup.points, points.valid, "coordIndex"};
     std::size_t face = 0;

@@ -81,7 +81,7 @@ MeshData buildElevationGrid(const BuildContext& context) {
         std::vector<glm::vec2> grid(nx * nz);
         for (std::size_t j = 0; j < nz; ++j)
             for (std::size_t i = 0; i < nx; ++i) grid[i + j * nx] = {float(i) / float(nx - 1), float(j) / float(nz - 1)};
-        soup.texCoordSets = readTexCoordSets(context, context.child("texCoord"), soup.points, true, grid);
+        soup.texCoordSets = readTexCoordSets(context, context.child("texCoord"), soup.points, true, [&grid] { return grid; });
         if (soup.texCoordSets.empty()) soup.texCoordSets.push_back({std::move(grid), true});
     }
     soup.ccw = context.field<nodes::SFBool>("ccw", true);

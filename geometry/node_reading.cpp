@@ -87,7 +87,8 @@ std::vector<glm::vec2> boundingBoxTexCoords(const std::vector<glm::vec3>& points
 namespace {
 
 void addSingleSet(const BuildContext& context, const nodes::Node& texCoord, const std::vector<glm::vec3>& points,
-                  bool explicitByPoint, const std::vector<glm::vec2>& fallback, std::vector<TexCoordSet>& out) {
+                  bool explicitByPoint, const std::function<std::vector<glm::vec2>()>& fallback,
+                  std::vector<TexCoordSet>& out) {
     const std::string& type = texCoord.type().name();
     if (type == "TextureCoordinate") {
         const nodes::MFVec2f* point = texCoord.find<nodes::MFVec2f>("point");
@@ -105,18 +106,18 @@ void addSingleSet(const BuildContext& context, const nodes::Node& texCoord, cons
         }
         context.warning("'TextureCoordinateGenerator' mode '" + (mode != nullptr ? *mode : std::string{}) +
                         "' is not generated on the CPU (only 'COORD' is); the default texture mapping is used");
-        out.push_back({fallback, true});
+        out.push_back({fallback(), true});
         return;
     }
     context.warning("texture-coordinate node '" + type + "' is not supported; the default texture mapping is used");
-    out.push_back({fallback, true});
+    out.push_back({fallback(), true});
 }
 
 }  // namespace
 
 std::vector<TexCoordSet> readTexCoordSets(const BuildContext& context, const nodes::Node* texCoord,
                                           const std::vector<glm::vec3>& points, bool explicitByPoint,
-                                          const std::vector<glm::vec2>& fallback) {
+                                          const std::function<std::vector<glm::vec2>()>& fallback) {
     std::vector<TexCoordSet> sets;
     if (texCoord == nullptr) return sets;
     if (texCoord->type().name() == "MultiTextureCoordinate") {

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <span>
 #include <string>
 
+#include "core/assert.h"
 #include "core/diagnostics.h"
 #include "geometry/limits.h"
 #include "geometry/triangulate.h"
@@ -30,6 +32,208 @@ bool lookUp(const std::vector<T>& values, const std::vector<std::int32_t>& indic
     return true;
 }
 
+void reportMissing(core::DiagnosticSink& sink, core::SourceLoc loc, std::string_view nodeName, std::size_t count,
+                   const std::string& what, std::size_t available, const std::string& instead) {
+    if (count == 0) return;
+    sink.warning(loc, "'" + std::string{nodeName} + "': " + std::to_string(count) + " corner" +
+                          (count == 1 ? " has" : "s have") + " no valid " + what + " (" + std::to_string(available) +
+                          " given); " + instead);
+}
+
+std::string texCoordWhat(std::size_t set, std::size_t setCount) {
+    return "'texCoord' point" + (setCount > 1 ? " in set " + std::to_string(set) : "");
+}
+
+/// The soup's triangles as corner numbers, three per triangle, with the faces'
+/// winding. Faces from the one that would pass the per-shape limit on are
+/// dropped (reported) and `faceCount` is cut there.
+std::vector<std::uint32_t> triangulatedCorners(const PolygonSoup& soup, std::size_t& faceCount, core::SourceLoc loc,
+                                               std::string_view nodeName, core::DiagnosticSink& sink) {
+    std::size_t triangles = 0;
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        const std::uint32_t count = soup.faceStart[f + 1] - soup.faceStart[f];
+        if (count < 3) continue;
+        if (triangles + (count - 2) > kMaxPrimitivesPerShape) {
+            sink.error(loc, "'" + std::string{nodeName} + "' has more than " + std::to_string(kMaxPrimitivesPerShape) +
+                                " triangles; the faces from " + std::to_string(f) + " on are dropped");
+            faceCount = f;
+            break;
+        }
+        triangles += count - 2;
+    }
+    std::vector<std::uint32_t> corners(3 * triangles);
+    std::uint32_t* out = corners.data();
+    PolygonTriangulator triangulator;
+    std::vector<std::uint32_t> local;
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        const std::uint32_t start = soup.faceStart[f];
+        const std::uint32_t count = soup.faceStart[f + 1] - start;
+        if (count < 3) continue;
+        if (soup.convex || count == 3) {
+            // The fan PolygonTriangulator makes for these, written in place.
+            for (std::uint32_t i = 1; i + 1 < count; ++i) {
+                *out++ = start;
+                *out++ = start + i;
+                *out++ = start + i + 1;
+            }
+            continue;
+        }
+        local.clear();
+        triangulator.triangulateInto(soup.points, std::span{soup.cornerPoint}.subspan(start, count), false, local);
+        BUMPVIEW_ASSERT(local.size() == 3 * (count - 2), "geometry::assembleSoup(): a polygon gave a wrong triangle count");
+        for (std::uint32_t i : local) *out++ = start + i;
+    }
+    return corners;
+}
+
+/// True when the per-corner `indices` are the corners' point numbers.
+bool indexedByPoint(const std::vector<std::int32_t>& indices, const PolygonSoup& soup, std::size_t cornerCount) {
+    for (std::size_t c = 0; c < cornerCount; ++c)
+        if (indices[c] != static_cast<std::int32_t>(soup.cornerPoint[c])) return false;
+    return true;
+}
+
+/// Corners whose point has no valid value in `values` (missing or not finite).
+template <class T>
+std::size_t cornersWithoutValue(const PolygonSoup& soup, std::size_t cornerCount, const std::vector<T>& values) {
+    std::size_t count = 0;
+    for (std::size_t c = 0; c < cornerCount; ++c) {
+        const std::uint32_t p = soup.cornerPoint[c];
+        if (p >= values.size() || !isFinite(values[p])) ++count;
+    }
+    return count;
+}
+
+/// The fast path of assembleSoup: when every attribute of a corner is a function
+/// of its point alone (per-vertex indices equal to the point indices, smooth or
+/// explicit normals), equal corners are exactly the corners of one point, so
+/// each used point becomes one vertex without per-corner attribute arrays or a
+/// merge search. Vertices are numbered in order of first use, as the general
+/// path numbers them, so both give the same mesh. Returns false, leaving `mesh`
+/// and `triangleCorners` alone, when some corner depends on its face.
+bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, NormalMode mode, std::size_t faceCount,
+                          std::vector<std::uint32_t>& triangleCorners, core::SourceLoc loc, std::string_view nodeName,
+                          core::DiagnosticSink& sink, MeshData& mesh) {
+    const std::size_t cornerCount = soup.faceStart[faceCount];
+    const bool explicitNormals = !soup.cornerNormal.empty();
+    const std::size_t setCount = soup.texCoordSets.empty() ? 0 : output.texCoordSets;
+    const bool withColors = output.colors && !soup.cornerColor.empty();
+    bool withTangents = !soup.cornerTangent.empty();
+    if (output.normals &&
+        (explicitNormals ? !indexedByPoint(soup.cornerNormal, soup, cornerCount) : mode != NormalMode::Smooth))
+        return false;
+    for (std::size_t s = 0; s < setCount; ++s)
+        if (!soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].byPoint) return false;
+    if (withColors && !indexedByPoint(soup.cornerColor, soup, cornerCount)) return false;
+    if (withTangents && !indexedByPoint(soup.cornerTangent, soup, cornerCount)) return false;
+
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> vertexOfPoint(soup.points.size(), kNone);
+    std::vector<std::uint32_t> vertexPoint;
+    vertexPoint.reserve(soup.points.size());
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        if (soup.faceStart[f + 1] - soup.faceStart[f] < 3) continue;
+        for (std::uint32_t c = soup.faceStart[f]; c < soup.faceStart[f + 1]; ++c) {
+            const std::uint32_t p = soup.cornerPoint[c];
+            if (vertexOfPoint[p] != kNone) continue;
+            vertexOfPoint[p] = static_cast<std::uint32_t>(vertexPoint.size());
+            vertexPoint.push_back(p);
+        }
+    }
+    const std::size_t vertexCount = vertexPoint.size();
+
+    std::vector<glm::vec3> normals;
+    if (output.normals) {
+        normals.resize(vertexCount);
+        if (explicitNormals) {
+            for (std::size_t v = 0; v < vertexCount; ++v) {
+                const std::uint32_t p = vertexPoint[v];
+                const glm::vec3 n = p < soup.normals.size() ? soup.normals[p] : glm::vec3{0.0f};
+                normals[v] = isFinite(n) ? normalizeOr(n, glm::vec3{0.0f}) : glm::vec3{0.0f};
+                // A missing normal falls back to the corner's face normal: not per point.
+                if (normals[v] == glm::vec3{0.0f}) return false;
+            }
+        } else {
+            const float orientation = soup.ccw ? 1.0f : -1.0f;
+            const std::span<const glm::vec3> points{soup.points};
+            for (std::size_t f = 0; f < faceCount; ++f) {
+                const std::uint32_t start = soup.faceStart[f];
+                const std::uint32_t count = soup.faceStart[f + 1] - start;
+                if (count < 3) continue;
+                const std::span<const std::uint32_t> corners = std::span{soup.cornerPoint}.subspan(start, count);
+                const glm::vec3 n = orientation * glm::vec3{normalizeOr(newellNormal(points, corners), glm::dvec3{0.0})};
+                if (n == glm::vec3{0.0f}) continue;
+                for (std::uint32_t k = 0; k < count; ++k) {
+                    const glm::dvec3 p{points[corners[k]]};
+                    const glm::dvec3 before{points[corners[k == 0 ? count - 1 : k - 1]]};
+                    const glm::dvec3 after{points[corners[k + 1 == count ? 0 : k + 1]]};
+                    normals[vertexOfPoint[corners[k]]] += static_cast<float>(angleBetween(before - p, after - p)) * n;
+                }
+            }
+            for (glm::vec3& n : normals) {
+                n = normalizeOr(n, glm::vec3{0.0f});
+                // No direction at the point: the general path falls back per face.
+                if (n == glm::vec3{0.0f}) return false;
+            }
+        }
+    }
+
+    // Explicit tangents count only when every used point has one.
+    for (std::size_t v = 0; v < vertexCount && withTangents; ++v)
+        withTangents = vertexPoint[v] < soup.tangents.size() && isFinite(soup.tangents[vertexPoint[v]]);
+
+    mesh.positions.resize(vertexCount);
+    for (std::size_t v = 0; v < vertexCount; ++v) mesh.positions[v] = soup.points[vertexPoint[v]];
+    mesh.normals = std::move(normals);
+    mesh.texCoords.assign(setCount, {});
+    std::vector<std::size_t> missingTexCoords(setCount, 0);
+    for (std::size_t s = 0; s < setCount; ++s) {
+        const std::vector<glm::vec2>& values = soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values;
+        std::vector<glm::vec2>& out = mesh.texCoords[s];
+        out.resize(vertexCount);
+        bool missing = false;
+        for (std::size_t v = 0; v < vertexCount; ++v) {
+            const std::uint32_t p = vertexPoint[v];
+            const bool valid = p < values.size() && isFinite(values[p]);
+            out[v] = valid ? values[p] : glm::vec2{0.0f};
+            missing |= !valid;
+        }
+        if (missing) missingTexCoords[s] = cornersWithoutValue(soup, cornerCount, values);
+    }
+    std::size_t missingColors = 0;
+    if (withColors) {
+        mesh.colors.resize(vertexCount);
+        bool missing = false;
+        for (std::size_t v = 0; v < vertexCount; ++v) {
+            const std::uint32_t p = vertexPoint[v];
+            const bool valid = p < soup.colors.size() && isFinite(soup.colors[p]);
+            mesh.colors[v] = valid ? soup.colors[p] : glm::vec4{1.0f};
+            missing |= !valid;
+        }
+        if (missing) missingColors = cornersWithoutValue(soup, cornerCount, soup.colors);
+    }
+    if (withTangents) {
+        mesh.tangents.resize(vertexCount);
+        for (std::size_t v = 0; v < vertexCount; ++v) {
+            const glm::vec4 t = soup.tangents[vertexPoint[v]];
+            glm::vec3 direction = normalizeOr(glm::vec3{t}, glm::vec3{0.0f});
+            if (direction == glm::vec3{0.0f}) direction = glm::vec3{1.0f, 0.0f, 0.0f};
+            mesh.tangents[v] = glm::vec4{direction, t.w < 0.0f ? -1.0f : 1.0f};
+        }
+    }
+    for (std::uint32_t& corner : triangleCorners) corner = vertexOfPoint[soup.cornerPoint[corner]];
+    mesh.indices = std::move(triangleCorners);
+
+    reportMissing(sink, loc, nodeName, missingColors, "'color' value", soup.colors.size(), "white is used");
+    for (std::size_t s = 0; s < setCount; ++s)
+        reportMissing(sink, loc, nodeName, missingTexCoords[s], texCoordWhat(s, setCount),
+                      soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values.size(), "(0, 0) is used");
+    if (!soup.cornerTangent.empty() && !withTangents)
+        reportMissing(sink, loc, nodeName, cornersWithoutValue(soup, cornerCount, soup.tangents), "'tangent' vector",
+                      soup.tangents.size(), "the 'Tangent' node is ignored and tangents are generated");
+    return true;
+}
+
 }  // namespace
 
 MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::SourceLoc loc,
@@ -40,32 +244,17 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
 
     // Triangulate, face by face, up to the per-shape limit.
     std::size_t faceCount = soup.faceCount();
-    std::vector<std::uint32_t> triangleCorners;
-    triangleCorners.reserve(3 * (soup.cornerPoint.size() - std::min(soup.cornerPoint.size(), 2 * faceCount)));
-    {
-        PolygonTriangulator triangulator;
-        std::vector<std::uint32_t> local;
-        for (std::size_t f = 0; f < faceCount; ++f) {
-            const std::uint32_t start = soup.faceStart[f];
-            const std::uint32_t count = soup.faceStart[f + 1] - start;
-            if (count < 3) continue;
-            if (triangleCorners.size() / 3 + (count - 2) > kMaxPrimitivesPerShape) {
-                sink.error(loc, "'" + std::string{nodeName} + "' has more than " +
-                                    std::to_string(kMaxPrimitivesPerShape) + " triangles; the faces from " +
-                                    std::to_string(f) + " on are dropped");
-                faceCount = f;
-                break;
-            }
-            local.clear();
-            triangulator.triangulateInto(points, std::span{soup.cornerPoint}.subspan(start, count), soup.convex,
-                                         local);
-            for (std::uint32_t i : local) triangleCorners.push_back(start + i);
-        }
-    }
+    std::vector<std::uint32_t> triangleCorners = triangulatedCorners(soup, faceCount, loc, nodeName, sink);
     const std::size_t cornerCount = soup.faceStart[faceCount];
     if (!soup.ccw) {
         for (std::size_t t = 0; t + 2 < triangleCorners.size(); t += 3) std::swap(triangleCorners[t + 1], triangleCorners[t + 2]);
     }
+    const NormalMode mode = soup.normalMode == NormalMode::Crease && !(soup.creaseAngle > 0.0f)
+                                ? NormalMode::Flat
+                                : soup.normalMode == NormalMode::Crease && soup.creaseAngle >= std::numbers::pi_v<float>
+                                      ? NormalMode::Smooth
+                                      : soup.normalMode;
+    if (assemblePerPointInto(soup, output, mode, faceCount, triangleCorners, loc, nodeName, sink, mesh)) return mesh;
 
     // Normals per corner.
     std::vector<glm::vec3> cornerNormals;
@@ -88,11 +277,6 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
             faceNormal[f] = orientation * glm::vec3{normalizeOr(n, glm::dvec3{0.0})};
             for (std::uint32_t c = start; c < start + count; ++c) cornerFace[c] = static_cast<std::uint32_t>(f);
         }
-        const NormalMode mode = soup.normalMode == NormalMode::Crease && !(soup.creaseAngle > 0.0f)
-                                    ? NormalMode::Flat
-                                    : soup.normalMode == NormalMode::Crease && soup.creaseAngle >= std::numbers::pi_v<float>
-                                          ? NormalMode::Smooth
-                                          : soup.normalMode;
         const bool needSmooth = needComputed && mode != NormalMode::Flat;
         std::vector<float> cornerAngle;
         std::vector<glm::vec3> pointSum;
@@ -212,21 +396,14 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
         }
     }
 
-    const std::string name{nodeName};
-    auto report = [&](const Missing& m, const std::string& what, std::size_t available, const std::string& instead) {
-        if (m.count == 0) return;
-        sink.warning(loc, "'" + name + "': " + std::to_string(m.count) + " corner" + (m.count == 1 ? " has" : "s have") +
-                              " no valid " + what + " (" + std::to_string(available) + " given); " + instead);
-    };
-    report(missingNormals, "'normal' vector", soup.normals.size(), "computed normals are used");
-    report(missingColors, "'color' value", soup.colors.size(), "white is used");
-    for (std::size_t s = 0; s < setCount; ++s) {
-        const TexCoordSet& source = soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)];
-        report(missingTexCoords[s], "'texCoord' point" + (setCount > 1 ? " in set " + std::to_string(s) : ""),
-               source.values.size(), "(0, 0) is used");
-    }
-    report(missingTangents, "'tangent' vector", soup.tangents.size(),
-           "the 'Tangent' node is ignored and tangents are generated");
+    reportMissing(sink, loc, nodeName, missingNormals.count, "'normal' vector", soup.normals.size(),
+                  "computed normals are used");
+    reportMissing(sink, loc, nodeName, missingColors.count, "'color' value", soup.colors.size(), "white is used");
+    for (std::size_t s = 0; s < setCount; ++s)
+        reportMissing(sink, loc, nodeName, missingTexCoords[s].count, texCoordWhat(s, setCount),
+                      soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values.size(), "(0, 0) is used");
+    reportMissing(sink, loc, nodeName, missingTangents.count, "'tangent' vector", soup.tangents.size(),
+                  "the 'Tangent' node is ignored and tangents are generated");
 
     // Merge: per point, a list of the vertices made so far.
     std::vector<std::int32_t> head(points.size(), -1);

@@ -27,12 +27,38 @@ Vec normalizeOr(Vec v, Vec fallback) {
     return v / std::sqrt(glm::dot(v, v));
 }
 
+/// atan(r) for r in [0, 1]. Range reduction atan(r) = π/4 + atan((r − 1)/(r + 1)) keeps the
+/// argument below tan(π/8), where the Taylor series to t¹⁹ is off by less than 0.4143²¹/21 < 5e-10.
+/// Several times cheaper than std::acos/std::atan2 and exact enough for angle weights.
+inline double atanUnit(double r) {
+    constexpr double kTanPiOver8 = 0.41421356237309503;
+    double base = 0.0;
+    if (r > kTanPiOver8) {
+        r = (r - 1.0) / (r + 1.0);
+        base = 0.78539816339744831;
+    }
+    // Horner form of r·(1 − r²/3 + r⁴/5 − … − r¹⁸/19).
+    constexpr double kInverseOdd[] = {1.0 / 17, 1.0 / 15, 1.0 / 13, 1.0 / 11, 1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1.0};
+    const double r2 = r * r;
+    double series = 1.0 / 19;
+    for (double c : kInverseOdd) series = c - r2 * series;
+    return base + r * series;
+}
+
+/// The angle (radians, [0, π]) whose sine is proportional to `sine` >= 0 and cosine to
+/// `cosine`, i.e. atan2(sine, cosine); 0 when both are 0 or either is not finite.
+inline double angleFromSineCosine(double sine, double cosine) {
+    constexpr double kPi = 3.14159265358979324;
+    const double x = std::abs(cosine);
+    if (!(sine > 0.0 || x > 0.0) || !std::isfinite(sine) || !std::isfinite(x)) return 0.0;
+    const double first = sine <= x ? atanUnit(sine / x) : kPi / 2.0 - atanUnit(x / sine);
+    return cosine < 0.0 ? kPi - first : first;
+}
+
 /// The angle between a and b (radians, [0, π]); 0 when either is zero.
 inline double angleBetween(glm::dvec3 a, glm::dvec3 b) {
-    const double la = glm::length(a), lb = glm::length(b);
-    if (!(la > 0.0) || !(lb > 0.0) || !std::isfinite(la * lb)) return 0.0;
-    const double cosine = glm::dot(a, b) / (la * lb);
-    return std::acos(cosine < -1.0 ? -1.0 : cosine > 1.0 ? 1.0 : cosine);
+    if (a == glm::dvec3{0.0} || b == glm::dvec3{0.0}) return 0.0;
+    return angleFromSineCosine(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
 }  // namespace bumpview::geometry::detail

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <type_traits>
 #include <string_view>
 #include <variant>
 #include <vector>
@@ -26,6 +28,32 @@ enum class FieldType : std::uint8_t {
     SFMatrix3f, MFMatrix3f, SFMatrix4f, MFMatrix4f, SFMatrix3d, MFMatrix3d, SFMatrix4d, MFMatrix4d,
 };
 inline constexpr int kFieldTypeCount = 42;
+
+/// A value kept on the heap so that FieldValue stays small (48 bytes, was 136): the large, rarely
+/// used SF alternatives (matrices, SFImage) are stored boxed. Copies are deep. A moved-from
+/// box holds nothing and may only be assigned to or destroyed.
+template <class T>
+class Boxed {
+public:
+    Boxed() : value_{std::make_unique<T>()} {}
+    /// Implicit, so that a FieldValue can be built from the plain value.
+    Boxed(T value) : value_{std::make_unique<T>(std::move(value))} {}
+    Boxed(const Boxed& other) : value_{std::make_unique<T>(*other.value_)} {}
+    Boxed(Boxed&&) noexcept = default;
+    Boxed& operator=(const Boxed& other) {
+        if (this != &other) value_ = std::make_unique<T>(*other.value_);
+        return *this;
+    }
+    Boxed& operator=(Boxed&&) noexcept = default;
+    ~Boxed() = default;
+
+    const T& get() const { return *value_; }
+    T& get() { return *value_; }
+    bool operator==(const Boxed& other) const { return *value_ == *other.value_; }
+
+private:
+    std::unique_ptr<T> value_;
+};
 
 /// SFImage: width, height, components (0..4), then width*height pixels, each
 /// packed into one integer as in the encodings (0xRRGGBBAA for 4 components).
@@ -98,14 +126,42 @@ using MFMatrix3d = std::vector<glm::dmat3>;
 using SFMatrix4d = glm::dmat4;
 using MFMatrix4d = std::vector<glm::dmat4>;
 
-/// A field's value. index() equals the FieldType enumerator.
+/// How a field type is stored in FieldValue: the type itself, or Boxed<T> for the large ones.
+template <class T>
+struct FieldStorage {
+    using type = T;
+};
+template <> struct FieldStorage<SFImage> { using type = Boxed<SFImage>; };
+template <> struct FieldStorage<SFMatrix3f> { using type = Boxed<SFMatrix3f>; };
+template <> struct FieldStorage<SFMatrix4f> { using type = Boxed<SFMatrix4f>; };
+template <> struct FieldStorage<SFMatrix3d> { using type = Boxed<SFMatrix3d>; };
+template <> struct FieldStorage<SFMatrix4d> { using type = Boxed<SFMatrix4d>; };
+template <class T>
+using FieldStorageOf = typename FieldStorage<T>::type;
+
+/// A field's value. index() equals the FieldType enumerator. Read it with fieldIf<SFMatrix4f>(v)
+/// (which unboxes), or std::get_if on the storage type.
 using FieldValue = std::variant<
     SFBool, MFBool, SFInt32, MFInt32, SFFloat, MFFloat, SFDouble, MFDouble, SFTime, MFTime,
     SFString, MFString, SFVec2f, MFVec2f, SFVec3f, MFVec3f, SFVec4f, MFVec4f,
     SFVec2d, MFVec2d, SFVec3d, MFVec3d, SFVec4d, MFVec4d, SFRotation, MFRotation,
-    SFColor, MFColor, SFColorRGBA, MFColorRGBA, SFImage, MFImage, SFNode, MFNode,
-    SFMatrix3f, MFMatrix3f, SFMatrix4f, MFMatrix4f, SFMatrix3d, MFMatrix3d, SFMatrix4d, MFMatrix4d>;
+    SFColor, MFColor, SFColorRGBA, MFColorRGBA, FieldStorageOf<SFImage>, MFImage, SFNode, MFNode,
+    FieldStorageOf<SFMatrix3f>, MFMatrix3f, FieldStorageOf<SFMatrix4f>, MFMatrix4f, FieldStorageOf<SFMatrix3d>,
+    MFMatrix3d, FieldStorageOf<SFMatrix4d>, MFMatrix4d>;
 static_assert(std::variant_size_v<FieldValue> == kFieldTypeCount);
+static_assert(sizeof(FieldValue) <= 48, "box the large alternatives so nodes stay small (MFBool, a 40-byte vector<bool>, is the largest)");
+
+/// The value as a T (unboxed), or nullptr when the value holds another type.
+template <class T>
+const T* fieldIf(const FieldValue& value) {
+    const auto* stored = std::get_if<FieldStorageOf<T>>(&value);
+    if constexpr (std::is_same_v<FieldStorageOf<T>, T>) return stored;
+    else return stored != nullptr ? &stored->get() : nullptr;
+}
+template <class T>
+T* fieldIf(FieldValue& value) {
+    return const_cast<T*>(fieldIf<T>(static_cast<const FieldValue&>(value)));
+}
 
 inline FieldType fieldTypeOf(const FieldValue& value) { return static_cast<FieldType>(value.index()); }
 

@@ -39,7 +39,7 @@ public:
     const T& get(std::string_view field) const {
         const FieldSpec* spec = type_->findField(field);
         BUMPVIEW_ASSERT(spec != nullptr, "nodes::Node::get(): no such field");
-        const T* v = std::get_if<T>(&value(spec->index));
+        const T* v = fieldIf<T>(value(spec->index));
         BUMPVIEW_ASSERT(v != nullptr, "nodes::Node::get(): field has another type");
         return *v;
     }
@@ -47,16 +47,17 @@ public:
     template <class T>
     const T* find(std::string_view field) const {
         const int i = type_->fieldIndex(field);
-        return i < 0 ? nullptr : std::get_if<T>(&value(static_cast<std::size_t>(i)));
+        return i < 0 ? nullptr : fieldIf<T>(value(static_cast<std::size_t>(i)));
     }
     /// Sets a field and marks it set. Expects: the field exists with type T.
     template <class T>
     void set(std::string_view field, T v) {
         const FieldSpec* spec = type_->findField(field);
         BUMPVIEW_ASSERT(spec != nullptr, "nodes::Node::set(): no such field");
-        BUMPVIEW_ASSERT(static_cast<std::size_t>(spec->type) == FieldValue(v).index(),
+        FieldValue stored{FieldStorageOf<T>(std::move(v))};
+        BUMPVIEW_ASSERT(static_cast<std::size_t>(spec->type) == stored.index(),
                         "nodes::Node::set(): field has another type");
-        value(spec->index) = std::move(v);
+        value(spec->index) = std::move(stored);
         markSet(spec->index);
     }
 

@@ -23,7 +23,7 @@ const FieldSpec* NodeType::findField(std::string_view name) const {
 }
 
 int NodeType::fieldIndex(std::string_view name) const {
-    const auto it = byName_.find(std::string{name});
+    const auto it = byName_.find(name);
     return it == byName_.end() ? -1 : it->second;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -11,6 +13,12 @@
 #include "nodes/field_types.h"
 
 namespace bumpview::nodes {
+
+/// Hash for string-keyed maps that are searched with string_view (no temporary std::string).
+struct StringHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
 
 /// One field of a node type: name, type, access, default and, for SFNode/MFNode,
 /// which node types it accepts.
@@ -60,7 +68,7 @@ private:
     std::string containerField_;
     bool isAbstract_;
     std::vector<FieldSpec> fields_;
-    std::unordered_map<std::string, std::uint16_t> byName_;
+    std::unordered_map<std::string, std::uint16_t, StringHash, std::equal_to<>> byName_;
 };
 
 /// The built-in node types, declared once in nodes/spec/*.def.

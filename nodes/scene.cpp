@@ -1,8 +1,30 @@
 #include "nodes/scene.h"
 
+#include <algorithm>
+#include <new>
+
 namespace bumpview::nodes {
 
-Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) { return nodes_.emplace_back(type, loc); }
+Scene::~Scene() {
+    for (auto block = blocks_.rbegin(); block != blocks_.rend(); ++block) {
+        Node* nodes = std::launder(reinterpret_cast<Node*>(block->bytes.get()));
+        for (std::size_t i = block->used; i > 0; --i) nodes[i - 1].~Node();
+    }
+}
+
+Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
+    if (blocks_.empty() || blocks_.back().used == blocks_.back().capacity) {
+        const std::size_t capacity = blocks_.empty() ? 16 : std::min<std::size_t>(blocks_.back().capacity * 2, 4096);
+        // operator new[] aligns to __STDCPP_DEFAULT_NEW_ALIGNMENT__, enough for Node.
+        static_assert(alignof(Node) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
+        blocks_.push_back({std::make_unique_for_overwrite<std::byte[]>(capacity * sizeof(Node)), capacity, 0});
+    }
+    NodeBlock& block = blocks_.back();
+    Node* node = ::new (block.bytes.get() + block.used * sizeof(Node)) Node{type, loc};
+    ++block.used;
+    ++nodeCount_;
+    return *node;
+}
 
 Node* Scene::findDef(std::string_view name) const {
     const auto it = defs_.find(std::string{name});

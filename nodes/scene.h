@@ -1,7 +1,7 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -84,10 +84,11 @@ public:
     Scene() = default;
     Scene(const Scene&) = delete;
     Scene& operator=(const Scene&) = delete;
+    ~Scene();
 
     /// A new node with default field values, owned by this scene.
     Node& createNode(const NodeType& type, core::SourceLoc loc);
-    std::size_t nodeCount() const { return nodes_.size(); }
+    std::size_t nodeCount() const { return nodeCount_; }
 
     SceneHeader& header() { return header_; }
     const SceneHeader& header() const { return header_; }
@@ -116,7 +117,15 @@ public:
     void setUrl(std::string url) { url_ = std::move(url); }
 
 private:
-    std::deque<Node> nodes_;
+    /// Nodes live in blocks that double in size (16 up to 4096 nodes), so a big world costs
+    /// a few allocations instead of one per few nodes; they never move.
+    struct NodeBlock {
+        std::unique_ptr<std::byte[]> bytes;
+        std::size_t capacity = 0;
+        std::size_t used = 0;
+    };
+    std::vector<NodeBlock> blocks_;
+    std::size_t nodeCount_ = 0;
     SceneHeader header_;
     MFNode roots_;
     std::vector<std::unique_ptr<ProtoDeclaration>> protos_;

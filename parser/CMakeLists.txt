@@ -7,6 +7,7 @@ add_library(bumpview_parser
   gzip.cpp
   lexer.cpp
   load.cpp
+  mapped_file.cpp
   scene_builder.cpp
   value_parser.cpp
   xml_writer.cpp

@@ -119,6 +119,7 @@ private:
                 reportUnclosed(type, nodeLoc);
                 return;
             }
+            lexer_.releaseConsumed();
             const core::SourceLoc loc = tokenLoc();
             const std::string_view name = lexer_.identifier();
             if (name.empty()) {

@@ -92,6 +92,10 @@ struct ElementWriter {
     }
     void write(std::string& out, const nodes::SFColor& v) const { write(out, v.rgb); }
     void write(std::string& out, const nodes::SFColorRGBA& v) const { write(out, v.rgba); }
+    template <class T>
+    void write(std::string& out, const nodes::Boxed<T>& v) const {
+        write(out, v.get());
+    }
     void write(std::string& out, const nodes::Image& v) const {
         out += std::to_string(v.width) + ' ' + std::to_string(v.height) + ' ' + std::to_string(v.components);
         const int digits = std::clamp(v.components, 1, 4) * 2;

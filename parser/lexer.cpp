@@ -2,37 +2,23 @@
 
 namespace bumpview::parser {
 
-namespace {
-// ISO/IEC 19776-2 §5.3: IdFirstChar excludes control characters, space, the
-// characters " # ' + , - . [ \ ] { } and digits; IdRestChars also allows digits, + and -.
-bool isIdFirst(char c) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u <= 0x20 || u == 0x7f) return false;
-    switch (c) {
-        case '"': case '#': case '\'': case '+': case ',': case '-': case '.':
-        case '[': case '\\': case ']': case '{': case '}':
-            return false;
-        default:
-            return !(c >= '0' && c <= '9');
-    }
-}
-bool isIdRest(char c) { return isIdFirst(c) || (c >= '0' && c <= '9') || c == '+' || c == '-'; }
-}  // namespace
-
 std::string_view Lexer::identifier() {
     skipSpace();
-    if (pos_ >= end_ || !isIdFirst(*pos_)) return {};
+    if (pos_ >= end_ || !character::is(*pos_, character::kIdFirst)) return {};
     const char* start = pos_++;
-    while (pos_ < end_ && isIdRest(*pos_)) ++pos_;
+    while (pos_ < end_ && character::is(*pos_, character::kIdRest)) ++pos_;
     return {start, static_cast<std::size_t>(pos_ - start)};
 }
 
 bool Lexer::keyword(std::string_view word) {
     skipSpace();
-    const char* saved = pos_;
-    if (identifier() == word) return true;
-    pos_ = saved;
-    return false;
+    // Compared in place: the word must match and the identifier must end right after it.
+    const auto left = static_cast<std::size_t>(end_ - pos_);
+    if (word.empty() || left < word.size() || !character::is(*pos_, character::kIdFirst) ||
+        std::string_view{pos_, word.size()} != word || (left > word.size() && character::is(pos_[word.size()], character::kIdRest)))
+        return false;
+    pos_ += word.size();
+    return true;
 }
 
 bool Lexer::quotedString(std::string& out, core::DiagnosticSink& sink) {

@@ -6,8 +6,43 @@
 
 #include "core/diagnostics.h"
 #include "core/source_file.h"
+#include "parser/mapped_file.h"
 
 namespace bumpview::parser {
+
+/// Character classes of the classic encoding, one table lookup per byte.
+namespace character {
+inline constexpr std::uint8_t kSpace = 1;      ///< Control characters, space and ',' (ISO/IEC 19776-2 §5.2).
+inline constexpr std::uint8_t kDelimiter = 2;  ///< Ends a number or identifier token.
+inline constexpr std::uint8_t kIdFirst = 4;    ///< May start an identifier (§5.3 IdFirstChar).
+inline constexpr std::uint8_t kIdRest = 8;     ///< May continue one (§5.3 IdRestChars).
+
+constexpr std::uint8_t classify(unsigned char c) {
+    std::uint8_t bits = 0;
+    if (c <= ' ' || c == ',') bits |= kSpace;
+    if (c <= ' ' || c == ',' || c == '[' || c == ']' || c == '{' || c == '}' || c == '"' || c == '#' || c == '\'' ||
+        c == '\\')
+        bits |= kDelimiter;
+    // IdFirstChar excludes control characters, space, the characters " # ' + , - . [ \ ] { } and
+    // digits; IdRestChars also allows digits, + and -.
+    const bool excluded = c <= 0x20 || c == 0x7f || c == '"' || c == '#' || c == '\'' || c == ',' || c == '.' ||
+                          c == '[' || c == '\\' || c == ']' || c == '{' || c == '}';
+    const bool digit = c >= '0' && c <= '9';
+    if (!excluded && !digit && c != '+' && c != '-') bits |= kIdFirst;
+    if (!excluded) bits |= kIdRest;
+    return bits;
+}
+
+struct Table {
+    std::uint8_t bits[256];
+    constexpr Table() : bits{} {
+        for (int c = 0; c < 256; ++c) bits[c] = classify(static_cast<unsigned char>(c));
+    }
+};
+inline constexpr Table kTable{};
+
+inline bool is(char c, std::uint8_t bits) { return (kTable.bits[static_cast<unsigned char>(c)] & bits) != 0; }
+}  // namespace character
 
 /// Character-level scanner over (part of) a source file's text, shared by the
 /// classic parser and by XML attribute values. Offsets are reported relative to
@@ -22,7 +57,7 @@ public:
     void skipSpace() {
         while (pos_ < end_) {
             const char c = *pos_;
-            if (static_cast<unsigned char>(c) <= ' ' || c == ',') {
+            if (character::is(c, character::kSpace)) {
                 ++pos_;
             } else if (c == '#' && commentsAllowed_) {
                 while (pos_ < end_ && *pos_ != '\n' && *pos_ != '\r') ++pos_;
@@ -66,15 +101,26 @@ public:
     std::uint32_t file() const { return file_; }
     /// XML attribute values have no comments: '#' is an ordinary character there.
     void setCommentsAllowed(bool allowed) { commentsAllowed_ = allowed; }
+    /// Lets releaseConsumed() drop the pages of `mapping` behind the cursor. Expects: the
+    /// lexer's text starts at the mapping's first byte.
+    void setMapping(const MappedFile* mapping) {
+        mapping_ = mapping;
+        released_ = begin_;
+    }
+    /// Called during long values: gives back the mapped text already read, in steps of
+    /// kReleaseStep bytes, so a big file is never resident in whole.
+    void releaseConsumed() {
+        if (mapping_ != nullptr && pos_ - released_ >= kReleaseStep) {
+            released_ = pos_;
+            mapping_->releaseBefore(static_cast<std::size_t>(pos_ - begin_));
+        }
+    }
+    static constexpr std::ptrdiff_t kReleaseStep = 4 << 20;
     /// How describeToken() names the end of the text ("end of file" by default).
     void setEndDescription(const char* description) { endDescription_ = description; }
 
     /// True for the characters that end a number or identifier token.
-    static bool isDelimiter(char c) {
-        const auto u = static_cast<unsigned char>(c);
-        return u <= ' ' || c == ',' || c == '[' || c == ']' || c == '{' || c == '}' || c == '"' || c == '#' ||
-               c == '\'' || c == '\\';
-    }
+    static bool isDelimiter(char c) { return character::is(c, character::kDelimiter); }
 
 private:
     const char* begin_;
@@ -82,6 +128,8 @@ private:
     const char* end_;
     std::uint32_t file_;
     std::uint32_t base_;
+    const MappedFile* mapping_ = nullptr;
+    const char* released_ = nullptr;
     bool commentsAllowed_ = true;
     const char* endDescription_ = "end of file";
 };

@@ -1,13 +1,13 @@
 #include "parser/load.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 
 #include "parser/classic_parser.h"
 #include "parser/gzip.h"
 #include "parser/lexer.h"
 #include "parser/load_context.h"
+#include "parser/mapped_file.h"
 #include "parser/scene_builder.h"
 #include "parser/xml_reader.h"
 
@@ -51,20 +51,6 @@ Detected detect(std::string_view text) {
     return d;
 }
 
-bool readWholeFile(const std::string& path, std::string& out) {
-    std::FILE* file = std::fopen(path.c_str(), "rb");
-    if (file == nullptr) return false;
-    bool ok = std::fseek(file, 0, SEEK_END) == 0;
-    const long size = ok ? std::ftell(file) : -1;
-    ok = ok && size >= 0 && std::fseek(file, 0, SEEK_SET) == 0;
-    if (ok) {
-        out.resize(static_cast<std::size_t>(size));
-        ok = std::fread(out.data(), 1, out.size(), file) == out.size();
-    }
-    std::fclose(file);
-    return ok;
-}
-
 std::string canonicalPath(const std::string& path) {
     std::error_code error;
     const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);
@@ -74,14 +60,21 @@ std::string canonicalPath(const std::string& path) {
 std::string quote(std::string_view s) { return "'" + std::string{s} + "'"; }
 
 // Registers the file's text (inflated when it is gzip) and returns its id; on a gzip
-// problem the error is reported at the file's start and `ok` is false.
-std::uint32_t addSource(LoadContext& context, const std::string& path, std::string bytes, bool& ok) {
+// problem the error is reported at the file's start and `ok` is false. Plain text from a
+// mapping is used in place, without a copy.
+std::uint32_t addSource(LoadContext& context, const std::string& path, std::string_view bytes,
+                        const std::shared_ptr<MappedFile>& mapping, bool& ok) {
     ok = true;
-    if (!isGzip(bytes)) return context.sources.add(path, std::move(bytes));
+    if (!isGzip(bytes)) {
+        if (mapping == nullptr) return context.sources.add(path, std::string{bytes});
+        const std::uint32_t id = context.sources.add(path, bytes, mapping);
+        context.mappings.emplace(id, mapping.get());
+        return id;
+    }
     std::string text;
     const std::string error =
         gunzip(bytes, text, context.options.maxDecompressedBytes, context.options.maxDecompressionRatio);
-    std::string().swap(bytes);
+    if (mapping != nullptr) mapping->releaseBefore(bytes.size());  // only the inflated text is read from here on
     const std::uint32_t id = context.sources.add(path, std::move(text));
     if (!error.empty()) {
         context.sink.error({id, 0}, error);
@@ -119,13 +112,13 @@ void loadInline(LoadContext& context, const PendingInline& pending) {
                                                  quote(url) + " not loaded");
             return;
         }
-        std::string bytes;
-        if (!readWholeFile(path, bytes)) {
+        const std::shared_ptr<MappedFile> mapping = MappedFile::open(path);
+        if (mapping == nullptr) {
             context.sink.warning(node.loc(), "cannot open inline " + quote(url) + " (" + path + ")");
             continue;
         }
         bool ok = true;
-        const std::uint32_t id = addSource(context, path, std::move(bytes), ok);
+        const std::uint32_t id = addSource(context, path, mapping->text(), mapping, ok);
         if (!ok) return;
         const Detected detected = detect(context.sources.file(id).text());
         if (detected.format == Format::Vrml1) {
@@ -148,13 +141,14 @@ void loadInline(LoadContext& context, const PendingInline& pending) {
     }
 }
 
-std::unique_ptr<nodes::Scene> loadTop(std::string bytes, const std::string& displayPath, core::SourceManager& sources,
+std::unique_ptr<nodes::Scene> loadTop(std::string_view bytes, const std::shared_ptr<MappedFile>& mapping,
+                                      const std::string& displayPath, core::SourceManager& sources,
                                       core::DiagnosticSink& sink, const LoadOptions& options) {
     auto scene = std::make_unique<nodes::Scene>();
     scene->setUrl(displayPath);
-    LoadContext context{sources, sink, options, {}, {}, {}, {}, 0, false};
+    LoadContext context{sources, sink, options, {}, {}, {}, {}, 0, false, {}};
     bool ok = true;
-    const std::uint32_t id = addSource(context, displayPath, std::move(bytes), ok);
+    const std::uint32_t id = addSource(context, displayPath, bytes, mapping, ok);
     if (!ok) return scene;
     const Detected detected = detect(sources.file(id).text());
     if (detected.format == Format::Vrml1) {
@@ -221,6 +215,8 @@ void parseSourceInto(LoadContext& context, std::uint32_t fileId, nodes::Scene& s
                      const std::vector<std::string>& inlineChain) {
     const std::string_view text = context.sources.file(fileId).text();
     const Detected detected = detect(text);
+    const auto found = context.mappings.find(fileId);
+    const MappedFile* mapping = found != context.mappings.end() ? found->second : nullptr;
     SceneBuilder builder{context, scene, fileId, library, baseDepth, inlineChain};
     switch (detected.format) {
         case Format::Vrml2:
@@ -230,6 +226,7 @@ void parseSourceInto(LoadContext& context, std::uint32_t fileId, nodes::Scene& s
             builder.header().version = detected.version;
             Lexer lexer{text, fileId};
             lexer.setPosition(text.data() + detected.bodyStart);
+            lexer.setMapping(mapping);
             parseClassic(lexer, builder);
             break;
         }
@@ -242,6 +239,9 @@ void parseSourceInto(LoadContext& context, std::uint32_t fileId, nodes::Scene& s
             context.sink.error({fileId, 0}, "not a VRML 2.0 or X3D file");
             break;
     }
+    // The nodes hold copies of everything they need: the text stays mapped for diagnostics
+    // (which fault it back in) but no longer resident.
+    if (mapping != nullptr) mapping->releaseBefore(text.size());
 }
 
 const std::vector<const nodes::ProtoDeclaration*>* loadLibrary(
@@ -261,13 +261,13 @@ const std::vector<const nodes::ProtoDeclaration*>* loadLibrary(
                                       " not loaded");
         return nullptr;
     }
-    std::string bytes;
-    if (!readWholeFile(path, bytes)) {
+    const std::shared_ptr<MappedFile> mapping = MappedFile::open(path);
+    if (mapping == nullptr) {
         context.sink.warning(loc, "cannot open EXTERNPROTO file " + quote(path));
         return nullptr;
     }
     bool ok = true;
-    const std::uint32_t id = addSource(context, path, std::move(bytes), ok);
+    const std::uint32_t id = addSource(context, path, mapping->text(), mapping, ok);
     if (!ok) return nullptr;
     const Format format = detect(context.sources.file(id).text()).format;
     if (format == Format::Vrml1 || format == Format::Unknown) {
@@ -285,21 +285,21 @@ const std::vector<const nodes::ProtoDeclaration*>* loadLibrary(
 
 std::unique_ptr<nodes::Scene> loadFile(const std::string& path, core::SourceManager& sources,
                                        core::DiagnosticSink& sink, const LoadOptions& options) {
-    std::string bytes;
-    if (!readWholeFile(path, bytes)) {
+    const std::shared_ptr<MappedFile> mapping = MappedFile::open(path);
+    if (mapping == nullptr) {
         const std::uint32_t id = sources.add(path, "");
         sink.error({id, 0}, "cannot open file " + quote(path));
         auto scene = std::make_unique<nodes::Scene>();
         scene->setUrl(path);
         return scene;
     }
-    return loadTop(std::move(bytes), path, sources, sink, options);
+    return loadTop(mapping->text(), mapping, path, sources, sink, options);
 }
 
 std::unique_ptr<nodes::Scene> loadString(std::string_view bytes, const std::string& displayPath,
                                          core::SourceManager& sources, core::DiagnosticSink& sink,
                                          const LoadOptions& options) {
-    return loadTop(std::string{bytes}, displayPath, sources, sink, options);
+    return loadTop(bytes, nullptr, displayPath, sources, sink, options);
 }
 
 }  // namespace bumpview::parser

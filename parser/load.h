@@ -18,7 +18,7 @@ struct LoadOptions {
     std::uint32_t maxInlineDepth = 32;               ///< Nested Inline files.
     std::uint64_t maxProtoExpansionNodes = 4000000;  ///< Nodes created by PROTO expansion, per load.
     std::uint64_t maxDecompressedBytes = 2ull << 30; ///< gzip output limit.
-    std::uint32_t maxDecompressionRatio = 2000;      ///< gzip output/input ratio limit.
+    std::uint32_t maxDecompressionRatio = 250;       ///< gzip output/input ratio limit (deflate reaches 1032:1 at most).
 };
 
 /// Loads a world from a file: VRML 2.0, X3D classic or X3D XML, each possibly

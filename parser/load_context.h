@@ -10,6 +10,7 @@
 #include "core/source_file.h"
 #include "nodes/scene.h"
 #include "parser/load.h"
+#include "parser/mapped_file.h"
 
 namespace bumpview::parser {
 
@@ -33,6 +34,8 @@ struct LoadContext {
     std::vector<std::string> libraryStack;  ///< EXTERNPROTO files being read (cycle check).
     std::uint64_t expandedNodes = 0;
     bool expansionLimitReported = false;
+    /// Source id -> the mapping its text lies in (plain files read from disk; not gzip or strings).
+    std::unordered_map<std::uint32_t, const MappedFile*> mappings;
 };
 
 /// Parses the text of source `fileId` into `scene` with the front end its content calls for

@@ -362,6 +362,7 @@ bool ValueParser::readMulti(std::vector<T>& out) {
             return false;
         }
         out.push_back(std::move(value));
+        lexer_.releaseConsumed();
         if constexpr (std::is_arithmetic_v<T> || kComponents<T> > 0) {
             // Reserve once from the density of the first values, so big arrays grow without copies.
             if (out.size() == 64) {
@@ -378,8 +379,13 @@ bool ValueParser::readMulti(std::vector<T>& out) {
 
 template <std::size_t I>
 bool ValueParser::parseAlternative(FieldValue& out) {
-    if constexpr (I % 2 == 1) return readMulti(out.emplace<I>());
-    else return readValue(out.emplace<I>());
+    if constexpr (I % 2 == 1) {
+        return readMulti(out.emplace<I>());
+    } else {
+        auto& stored = out.emplace<I>();
+        if constexpr (requires { stored.get(); }) return readValue(stored.get());
+        else return readValue(stored);
+    }
 }
 
 bool ValueParser::parse(FieldType type, std::string_view fieldName, FieldValue& out) {

@@ -225,7 +225,7 @@ TEST(NodeRegistryMeta, SpotChecksAgainstTheStandard) {
     EXPECT_EQ(std::get<SFString>(field("BlendMode", "destFactor").defaultValue), "one_minus_src_alpha");
     EXPECT_EQ(std::get<SFInt32>(field("IntegerTrigger", "integerKey").defaultValue), -1);
     EXPECT_EQ(std::get<MFInt32>(field("PixelTexture3D", "image").defaultValue), (MFInt32{0, 0, 0, 0}));
-    EXPECT_EQ(std::get<SFMatrix4f>(field("TextureTransformMatrix3D", "matrix").defaultValue), SFMatrix4f(1.0f));
+    EXPECT_EQ(*fieldIf<SFMatrix4f>(field("TextureTransformMatrix3D", "matrix").defaultValue), SFMatrix4f(1.0f));
     EXPECT_FALSE(std::get<SFBool>(field("ImageTexture3D", "repeatS").defaultValue));
     EXPECT_EQ(field("Script", "directOutput").access, AccessType::InitializeOnly);
     EXPECT_TRUE(r.find("TimeSensor")->isA("X3DSensorNode"));

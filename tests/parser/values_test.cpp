@@ -26,7 +26,9 @@ T valueOf(std::string_view text, FieldType type, ValueSyntax syntax = ValueSynta
     FieldValue out;
     EXPECT_TRUE(parseValue(text, type, out, sink, syntax)) << text;
     EXPECT_TRUE(sink.all().empty()) << (sink.all().empty() ? "" : sink.all()[0].message);
-    return std::get<T>(out);
+    const T* value = nodes::fieldIf<T>(out);
+    EXPECT_NE(value, nullptr) << text;
+    return value != nullptr ? *value : T{};
 }
 
 TEST(Lexer, SkipsCommasCommentsAndWhitespace) {

@@ -1,0 +1,43 @@
+#include "parser/mapped_file.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace bumpview::parser {
+
+std::shared_ptr<MappedFile> MappedFile::open(const std::string& path) {
+    // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) return nullptr;
+    struct stat info{};
+    if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+        ::close(fd);
+        return nullptr;
+    }
+    const auto size = static_cast<std::size_t>(info.st_size);
+    if (size == 0) {
+        ::close(fd);
+        return std::shared_ptr<MappedFile>{new MappedFile{nullptr, 0}};
+    }
+    void* data = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    ::close(fd);  // the mapping keeps the file referenced
+    if (data == MAP_FAILED) return nullptr;
+    ::madvise(data, size, MADV_SEQUENTIAL);
+    return std::shared_ptr<MappedFile>{new MappedFile{static_cast<const char*>(data), size}};
+}
+
+MappedFile::~MappedFile() {
+    if (data_ != nullptr) ::munmap(const_cast<char*>(data_), size_);
+}
+
+void MappedFile::releaseBefore(std::size_t offset) const {
+    static const auto kPage = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    if (data_ == nullptr) return;
+    const std::size_t length = offset >= size_ ? size_ : offset / kPage * kPage;
+    // A private, never-written file mapping: dropped pages are re-read from the file (madvise(2)).
+    if (length > 0) ::madvise(const_cast<char*>(data_), length, MADV_DONTNEED);
+}
+
+}  // namespace bumpview::parser
