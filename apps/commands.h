@@ -6,7 +6,9 @@ class App;
 
 namespace bumpview {
 /// Each subcommand lives in apps/<name>_command.cpp and registers itself here.
+void addBenchCommand(CLI::App& app);  ///< Only with BUMPVIEW_WITH_BENCH (benchmarks and OSMesa built).
 void addCheckCommand(CLI::App& app);
+void addConformCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
 void addHeightmapCommand(CLI::App& app);

@@ -16,6 +16,7 @@
 #include "imaging/image_io.h"
 #include "parser/load.h"
 #include "platform/osmesa_context.h"
+#include "renderer/auto_method.h"
 #include "renderer/camera.h"
 #include "renderer/gl_loader.h"
 #include "renderer/offscreen_target.h"
@@ -63,6 +64,7 @@ void addRenderCommand(CLI::App& app) {
         std::string embossVariant = "modulate3";
         int frames = 1;
         bool stats = false;
+        double maxError = 1.0;
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand("render", "Render a world to a PNG, headless (OSMesa)");
@@ -77,7 +79,12 @@ void addRenderCommand(CLI::App& app) {
         if (!methods.empty()) methods += ", ";
         methods += renderer::bumpMethodName(m);
     }
-    command->add_option("--method", options->method, "bump-mapping technique: " + methods)->capture_default_str();
+    command->add_option("--method", options->method, "bump-mapping technique: " + methods + ", or auto")
+        ->capture_default_str();
+    command->add_option("--max-error", options->maxError,
+                        "with --method auto: largest uv error (texels, 95th percentile) of the measured table")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     command->add_option("--emboss-variant", options->embossVariant,
                         "emboss combiner set-up: modulate3, modulate2-blend or add (spec/techniques.md)")
         ->capture_default_str();
@@ -89,7 +96,9 @@ void addRenderCommand(CLI::App& app) {
         int width = 0, height = 0;
         if (!parseSize(options->size, width, height))
             throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + options->size + "'");
-        const std::optional<renderer::BumpMethod> method = renderer::bumpMethodFromName(options->method);
+        const bool automatic = options->method == "auto";
+        std::optional<renderer::BumpMethod> method =
+            automatic ? renderer::BumpMethod::Normal : renderer::bumpMethodFromName(options->method);
         if (!method) throw CLI::ValidationError("--method", "unknown method '" + options->method + "'");
         if (!renderer::isImplemented(*method))
             throw CLI::ValidationError("--method", "method '" + options->method + "' is not implemented yet");
@@ -140,17 +149,42 @@ void addRenderCommand(CLI::App& app) {
         std::size_t maxUploadsAfterFirst = 0;
         double prepareMs = 0.0;
         std::vector<std::uint8_t> pixels;
+        renderer::BumpMethod usedMethod = *method;
         {
             renderer::RendererOptions rendererOptions;
             rendererOptions.method = *method;
             rendererOptions.technique.embossVariant = *embossVariant;
+            const renderer::Camera autoCamera = renderer::initialCamera(world, viewpointIndex, width, height);
+            if (automatic) {
+                // Per shape: the cheapest measured configuration under --max-error at its view angle and
+                // heightMapScale (spec/tradeoff.md "Auto"). The renderer runs one technique per frame, so the
+                // frame uses the most expensive shape's choice, which keeps every shape under the bound.
+                const renderer::AutoMethodTable& table = renderer::AutoMethodTable::builtIn();
+                std::optional<renderer::AutoChoice> frameChoice;
+                for (const scene::ShapeInstance& shape : world.shapes) {
+                    if (shape.bump.source == scene::NormalMapSource::None) continue;
+                    const double angle = renderer::shapeViewAngleDegrees(shape.worldBounds, autoCamera.position);
+                    const renderer::AutoChoice choice = table.choose(angle, shape.bump.heightScale, options->maxError);
+                    std::cerr << "bumpview render: note: auto: shape at " << angle << "° with heightMapScale "
+                              << shape.bump.heightScale << ": " << renderer::bumpMethodName(choice.method)
+                              << (choice.steps ? "/" + std::to_string(choice.steps) : "") << ", uv error p95 "
+                              << choice.expectedError << " texels, " << choice.taps << " taps"
+                              << (choice.withinBound ? "" : " (nothing measured meets --max-error: most accurate)")
+                              << '\n';
+                    if (!frameChoice || choice.taps > frameChoice->taps) frameChoice = choice;
+                }
+                if (frameChoice) {
+                    rendererOptions.method = frameChoice->method;
+                    rendererOptions.technique.layerScale = frameChoice->layerScale;
+                }
+            }
             renderer::Renderer renderer(diagnostics, rendererOptions);
             progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
             const auto prepareStart = Clock::now();
             renderer.setWorld(world, sources);
             prepareMs = millisecondsSince(prepareStart);
             renderer::OffscreenTarget target(width, height);
-            const renderer::Camera camera = renderer::initialCamera(world, viewpointIndex, width, height);
+            const renderer::Camera& camera = autoCamera;
             for (int frame = 0; frame < options->frames; ++frame) {
                 target.bind();
                 const auto frameStart = Clock::now();
@@ -162,6 +196,7 @@ void addRenderCommand(CLI::App& app) {
             }
             pixels = target.readRgba8();
             statistics = renderer.statistics();
+            usedMethod = renderer.method();
         }
         failed = failed || diagnostics.hasErrors();
         printDiagnostics();
@@ -182,6 +217,7 @@ void addRenderCommand(CLI::App& app) {
             const nlohmann::json json = {
                 {"world", options->world},
                 {"method", options->method},
+                {"method_used", renderer::bumpMethodName(usedMethod)},
                 {"size", {width, height}},
                 {"gl_renderer", info.renderer},
                 {"times_ms",

@@ -45,3 +45,6 @@ endif()
 
 # Geometry stage (buildMesh, tangents).
 add_subdirectory(geometry)
+
+# Speed/accuracy trade-off of the bump techniques (`bumpview bench tradeoff`).
+add_subdirectory(tradeoff)

@@ -26,6 +26,7 @@ set(BUMPVIEW_SHADERS
   shaders/unlit.frag.glsl
   shaders/background.vert.glsl
   shaders/background.frag.glsl
+  shaders/multitexture.glsl
 )
 list(TRANSFORM BUMPVIEW_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE BUMPVIEW_SHADER_PATHS)
 add_custom_command(
@@ -36,8 +37,24 @@ add_custom_command(
   COMMENT "Embedding GLSL sources"
   VERBATIM)
 
+# The measured trade-off table that `--method auto` chooses from (spec/tradeoff.md).
+set(BUMPVIEW_TRADEOFF_CSV ${PROJECT_SOURCE_DIR}/bench/results/tradeoff.csv)
+set(BUMPVIEW_TRADEOFF_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embed_tradeoff.cmake)
+if(EXISTS ${BUMPVIEW_TRADEOFF_CSV})
+  list(APPEND BUMPVIEW_TRADEOFF_DEPENDS ${BUMPVIEW_TRADEOFF_CSV})
+endif()
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_table.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/tradeoff_table.cpp
+          -DINPUT=${BUMPVIEW_TRADEOFF_CSV} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_tradeoff.cmake
+  DEPENDS ${BUMPVIEW_TRADEOFF_DEPENDS}
+  COMMENT "Embedding the trade-off table"
+  VERBATIM)
+
 add_library(bumpview_renderer
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_table.cpp
+  auto_method.cpp
   gl_loader.cpp
   gl_objects.cpp
   shader_key.cpp
@@ -61,6 +78,7 @@ add_library(bumpview_renderer
   texture_cache.cpp
   offscreen_target.cpp
   renderer.cpp
+  multitexture.cpp
 )
 add_library(bumpview::renderer ALIAS bumpview_renderer)
 target_include_directories(bumpview_renderer PUBLIC

@@ -14,6 +14,14 @@ glm::mat4 Camera::eyeFromWorld() const {
     return glm::inverse(worldFromEye);
 }
 
+glm::dmat4 Camera::eyeFromWorldPrecise() const {
+    // Inverse of translate(position)·rotation: the transposed rotation, then −Rᵀ·position.
+    const glm::dmat3 eyeFromWorldRotation = glm::transpose(glm::mat3_cast(glm::normalize(glm::dquat(orientation))));
+    glm::dmat4 out(eyeFromWorldRotation);
+    out[3] = glm::dvec4(-(eyeFromWorldRotation * glm::dvec3(position)), 1.0);
+    return out;
+}
+
 glm::mat4 Camera::clipFromEye() const {
     const float w = static_cast<float>(std::max(width, 1));
     const float h = static_cast<float>(std::max(height, 1));

@@ -22,6 +22,9 @@ struct Camera {
     int height = 600;
 
     glm::mat4 eyeFromWorld() const;
+    /// The same rigid transform in double precision: the renderer composes eyeFromLocal with it
+    /// on the CPU, so that coordinates around 1e7 cancel before anything is rounded to float.
+    glm::dmat4 eyeFromWorldPrecise() const;
     /// Perspective projection; the field of view applies to the smaller dimension.
     glm::mat4 clipFromEye() const;
 };

@@ -14,6 +14,7 @@
 #include "internal/shader_sources.h"
 #include "internal/texture_cache.h"
 #include "nodes/node.h"
+#include "renderer/multitexture.h"
 #include "renderer/program_cache.h"
 #include "renderer/technique.h"
 
@@ -51,6 +52,7 @@ struct DrawItem {
     bool textureModulates = false;
     glm::vec4 baseColor{1.0f};
     bool fixedFunction = false;
+    MultiTextureSetup multiTexture;  ///< Active for a MultiTexture shape (renderer/multitexture.h).
 };
 
 }  // namespace
@@ -87,7 +89,8 @@ struct Renderer::Impl {
                         : shaderSource("surface_default_hooks.frag.glsl");
                 std::vector<StageSource> stages{
                     {ShaderStage::Vertex, withHooks(shaderSource("surface.vert.glsl"), vertexHooks)},
-                    {ShaderStage::Fragment, withHooks(shaderSource("surface.frag.glsl"), fragmentHooks)}};
+                    {ShaderStage::Fragment,
+                     withMultiTexture(withHooks(shaderSource("surface.frag.glsl"), fragmentHooks))}};
                 if (forTechnique && !forTechnique->tessControlSource().empty() &&
                     !forTechnique->tessEvaluationSource().empty()) {
                     stages.push_back({ShaderStage::TessControl, std::string(forTechnique->tessControlSource())});
@@ -97,7 +100,7 @@ struct Renderer::Impl {
             }
             case ProgramKind::Unlit:
                 return {{ShaderStage::Vertex, std::string(shaderSource("unlit.vert.glsl"))},
-                        {ShaderStage::Fragment, std::string(shaderSource("unlit.frag.glsl"))}};
+                        {ShaderStage::Fragment, withMultiTexture(shaderSource("unlit.frag.glsl"))}};
             case ProgramKind::Background:
                 return {{ShaderStage::Vertex, std::string(shaderSource("background.vert.glsl"))},
                         {ShaderStage::Fragment, std::string(shaderSource("background.frag.glsl"))}};
@@ -111,9 +114,9 @@ struct Renderer::Impl {
 
     void prepare();
     DrawItem prepareShape(const scene::ShapeInstance& shape);
-    void computeEyeLights(const DrawItem& item, const glm::mat4& eyeFromWorld, const glm::vec3& worldCenter);
+    void computeEyeLights(const DrawItem& item, const glm::dmat4& eyeFromWorld, const glm::vec3& worldCenter);
     void drawBackground(const Camera& camera);
-    void drawItem(const DrawItem& item, const glm::mat4& eyeFromWorld, const glm::mat4& clipFromEye,
+    void drawItem(const DrawItem& item, const glm::dmat4& eyeFromWorld, const glm::mat4& clipFromEye,
                   const glm::vec3& worldCenter);
 };
 
@@ -184,7 +187,8 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     if (material.diffuseTexture.texture != nullptr) {
         colorTexture = material.diffuseTexture.texture;
         colorSet = material.diffuseTexture.texCoordSet;
-    } else if (!shape.textures.empty() && shape.textures.front().texture != nullptr) {
+    } else if (!shape.textures.empty() && shape.textures.front().texture != nullptr &&
+               !shape.textures.front().fromMultiTexture) {
         colorTexture = shape.textures.front().texture;
         colorSet = shape.textures.front().texCoordSet;
     } else if (material.kind == scene::MaterialKind::Unlit && material.emissiveTexture.texture != nullptr) {
@@ -203,6 +207,10 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
 
     const bool bumped = litMaterial && shape.bump.source != scene::NormalMapSource::None &&
                         shape.bump.normalMap != nullptr && technique != nullptr;
+    const bool multiTextured = material.diffuseTexture.texture == nullptr && hasMultiTexture(shape);
+    if (multiTextured)
+        multiTextureRequirementsInto(shape, bumped ? std::optional<std::uint8_t>(shape.bump.texCoordSet) : std::nullopt,
+                                     requirements);
     if (bumped) requirements = technique->requirements(shape, requirements);
     if (!bumped && shape.bump.source != scene::NormalMapSource::None) {
         // The normal map is not used: its texture-coordinate set is not needed either.
@@ -240,6 +248,12 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     key.vertexColor = mesh->hasColors;
     key.diffuseTexture = item.diffuseTexture != 0;
     key.diffuseSet = colorSet;
+    if (multiTextured) {
+        const bool baseOpaque = material.transparency <= 0.0f && !mesh->colorsHaveAlpha;
+        item.multiTexture = prepareMultiTexture(shape, *textures, statistics, mesh->texCoordSets,
+                                                requirements.texCoordTransforms, baseOpaque, *sink);
+        setMultiTextureKey(item.multiTexture, key);
+    }
 
     if (item.lit && bumped) {
         const GpuTexture& normalMap = textures->get(*shape.bump.normalMap, statistics);
@@ -273,13 +287,15 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     }
     if (color != nullptr && color->ok() && color->translucent && item.diffuseTexture != 0) item.transparent = true;
     if (mesh->colorsHaveAlpha) item.transparent = true;
+    if (item.multiTexture.mayBeTranslucent) item.transparent = true;
     key.countTaps = options.countTaps && key.program == ProgramKind::Surface;
+    key.outputShiftedUV = options.outputShiftedUV && key.program == ProgramKind::Surface;
     item.key = key;
     if (!item.fixedFunction) item.program = program(key, item.technique);
     return item;
 }
 
-void Renderer::Impl::computeEyeLights(const DrawItem& item, const glm::mat4& eyeFromWorld,
+void Renderer::Impl::computeEyeLights(const DrawItem& item, const glm::dmat4& eyeFromWorld,
                                       const glm::vec3& worldCenter) {
     eyeLights.clear();
     if (world->navigation.headlight) {
@@ -291,7 +307,7 @@ void Renderer::Impl::computeEyeLights(const DrawItem& item, const glm::mat4& eye
         eyeLights.push_back(headlight);
     }
     const glm::mat3 rotation = glm::mat3_cast(lightRotation);
-    const glm::mat3 eyeRotation(eyeFromWorld);
+    const glm::mat3 eyeRotation = glm::mat3(glm::dmat3(eyeFromWorld));
     for (std::uint32_t index : item.shape->lights) {
         if (static_cast<int>(eyeLights.size()) >= kMaxLightsPerShape) break;
         if (index >= world->lights.size()) continue;
@@ -302,7 +318,7 @@ void Renderer::Impl::computeEyeLights(const DrawItem& item, const glm::mat4& eye
         eye.intensity = light.intensity;
         eye.ambientIntensity = light.ambientIntensity;
         const glm::vec3 location = worldCenter + rotation * (light.location - worldCenter);
-        eye.location = glm::vec3(eyeFromWorld * glm::vec4(location, 1.0f));
+        eye.location = glm::vec3(eyeFromWorld * glm::dvec4(location, 1.0));
         const glm::vec3 direction = rotation * light.direction;
         const float length = glm::length(direction);
         eye.direction = length > 0.0f ? eyeRotation * (direction / length) : glm::vec3(0.0f, 0.0f, -1.0f);
@@ -371,11 +387,12 @@ void resetFixedFunctionState() {
 
 }  // namespace
 
-void Renderer::Impl::drawItem(const DrawItem& item, const glm::mat4& eyeFromWorld, const glm::mat4& clipFromEye,
+void Renderer::Impl::drawItem(const DrawItem& item, const glm::dmat4& eyeFromWorld, const glm::mat4& clipFromEye,
                               const glm::vec3& worldCenter) {
     if (!item.fixedFunction && item.program == nullptr) return;
     const scene::ShapeInstance& shape = *item.shape;
-    const glm::mat4 eyeFromLocal = eyeFromWorld * shape.worldFromLocal;
+    // In double, relative to the camera: at 1e7 a float product would lose about one unit.
+    const glm::mat4 eyeFromLocal(eyeFromWorld * glm::dmat4(shape.worldFromLocal));
     const glm::mat4 clipFromLocal = clipFromEye * eyeFromLocal;
     const glm::mat3 linear(eyeFromLocal);
     const float determinant = glm::determinant(linear);
@@ -409,6 +426,7 @@ void Renderer::Impl::drawItem(const DrawItem& item, const glm::mat4& eyeFromWorl
     glBindTextureUnit(kDiffuseUnit, item.diffuseTexture);
     glUniform1i(p.uniform("diffuseTexture"), kDiffuseUnit);
     glUniform1i(p.uniform("textureMode"), item.textureMode);
+    bindMultiTexture(item.multiTexture, p);
     if (item.lit) {
         const scene::MaterialInputs& material = shape.material;
         const bool physical = material.kind == scene::MaterialKind::Physical;
@@ -489,7 +507,7 @@ void Renderer::drawFrame(const Camera& camera) {
     if (impl.world == nullptr) return;
     if (impl.world->background) impl.drawBackground(camera);
 
-    const glm::mat4 eyeFromWorld = camera.eyeFromWorld();
+    const glm::dmat4 eyeFromWorld = camera.eyeFromWorldPrecise();
     const glm::mat4 clipFromEye = camera.clipFromEye();
     const glm::vec3 worldCenter =
         impl.world->bounds.empty() ? glm::vec3(0.0f) : (impl.world->bounds.min + impl.world->bounds.max) * 0.5f;
@@ -504,7 +522,7 @@ void Renderer::drawFrame(const Camera& camera) {
     auto depth = [&](const DrawItem* item) {
         const scene::Bounds& b = item->shape->worldBounds;
         const glm::vec3 center = b.empty() ? glm::vec3(item->shape->worldFromLocal[3]) : (b.min + b.max) * 0.5f;
-        return (eyeFromWorld * glm::vec4(center, 1.0f)).z;
+        return (eyeFromWorld * glm::dvec4(center, 1.0)).z;
     };
     std::stable_sort(transparent.begin(), transparent.end(),
                      [&](const DrawItem* a, const DrawItem* b) { return depth(a) < depth(b); });

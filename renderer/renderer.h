@@ -21,6 +21,10 @@ struct RendererOptions {
     /// (red, a whole number; green/blue 0, alpha 1) instead of its colour. Read it from an
     /// Rgba32F target. spec/techniques.md "Cost" has each technique's formula.
     bool countTaps = false;
+    /// For bench/: every lit surface writes its shifted bump texture coordinate instead of its
+    /// colour: (u', v', shadow factor of light 0 or −1 where its bumpShadow hook did not run, 1).
+    /// Read it from an Rgba32F target. spec/tradeoff.md "Debug output".
+    bool outputShiftedUV = false;
 };
 
 /// Draws a scene::WorldView with the X3D lighting model (spec/rendering.md) into

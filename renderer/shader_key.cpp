@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "renderer/multitexture.h"
+
 namespace bumpview::renderer {
 
 namespace {
@@ -38,8 +40,10 @@ std::span<const BumpMethod> allBumpMethods() { return kMethods; }
 std::uint64_t ShaderKey::bits() const {
     return std::uint64_t(program) | std::uint64_t(bump) << 4 | std::uint64_t(vertexColor) << 12 |
            std::uint64_t(diffuseTexture) << 13 | std::uint64_t(normalMap) << 14 |
-           std::uint64_t(heightMap) << 15 | std::uint64_t(tangents) << 16 | std::uint64_t(countTaps) << 17 | std::uint64_t(diffuseSet & 3u) << 20 |
-           std::uint64_t(bumpSet & 3u) << 24 | std::uint64_t(techniqueBits) << 32;
+           std::uint64_t(heightMap) << 15 | std::uint64_t(tangents) << 16 | std::uint64_t(countTaps) << 17 |
+           std::uint64_t(outputShiftedUV) << 18 | std::uint64_t(diffuseSet & 3u) << 20 |
+           std::uint64_t(bumpSet & 3u) << 24 | std::uint64_t(techniqueBits) << 32 |
+           std::uint64_t(multiTextureStages) << 40;
 }
 
 std::string definePrelude(const ShaderKey& key) {
@@ -66,7 +70,9 @@ std::string definePrelude(const ShaderKey& key) {
     if (key.heightMap) define("HAS_HEIGHT_MAP");
     if (key.tangents) define("HAS_TANGENTS");
     if (key.countTaps) define("BUMP_COUNT_TAPS");
+    if (key.outputShiftedUV) define("BUMP_OUTPUT_UV");
     define("TECHNIQUE_BITS", key.techniqueBits);
+    out += multiTexturePrelude(key);
     return out;
 }
 
@@ -81,7 +87,9 @@ std::string describe(const ShaderKey& key) {
     if (key.heightMap) out += "+heightmap";
     if (key.tangents) out += "+tangents";
     if (key.techniqueBits != 0) out += "+bits" + std::to_string(key.techniqueBits);
+    if (key.multiTextureStages != 0) out += "+multitexture(" + std::to_string(key.multiTextureStages) + ")";
     if (key.countTaps) out += "+taps";
+    if (key.outputShiftedUV) out += "+uv";
     return out;
 }
 

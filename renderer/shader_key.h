@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -61,9 +62,19 @@ struct ShaderKey {
     /// BUMP_COUNT_TAPS: the surface writes its texture-fetch count (red) instead of its
     /// colour, for bench/ (RendererOptions::countTaps, spec/techniques.md "Cost").
     bool countTaps = false;
+    /// BUMP_OUTPUT_UV: the surface writes its shifted uv and light 0's shadow factor instead
+    /// of its colour, for bench/ (RendererOptions::outputShiftedUV, spec/tradeoff.md).
+    bool outputShiftedUV = false;
 
-    std::uint64_t bits() const;  ///< Equality and hashing use this.
-    bool operator==(const ShaderKey& other) const { return bits() == other.bits(); }
+    /// MultiTexture stages (renderer/multitexture.h): how many (0 = none, at most 8) and
+    /// each stage's packed mode/source/function/set code (StageCode::packed()).
+    std::uint8_t multiTextureStages = 0;
+    std::array<std::uint32_t, 8> multiTextureCodes{};
+
+    std::uint64_t bits() const;  ///< Equality and hashing use this and multiTextureCodes.
+    bool operator==(const ShaderKey& other) const {
+        return bits() == other.bits() && multiTextureCodes == other.multiTextureCodes;
+    }
 };
 
 /// "#define BUMP_METHOD_NORMAL 1\n#define HAS_VERTEX_COLOR 1\n…", one line per set feature.
@@ -72,7 +83,11 @@ std::string definePrelude(const ShaderKey& key);
 std::string describe(const ShaderKey& key);
 
 struct ShaderKeyHash {
-    std::size_t operator()(const ShaderKey& key) const { return std::hash<std::uint64_t>{}(key.bits()); }
+    std::size_t operator()(const ShaderKey& key) const {
+        std::uint64_t h = key.bits();
+        for (std::uint32_t code : key.multiTextureCodes) h = h * 0x100000001b3ull ^ code;
+        return std::hash<std::uint64_t>{}(h);
+    }
 };
 
 }  // namespace bumpview::renderer

@@ -1,10 +1,13 @@
 #include "renderer/technique.h"
 
+#include "internal/height_technique.h"
 #include "internal/techniques.h"
 
 namespace bumpview::renderer {
 
-std::unique_ptr<Technique> makeTechnique(BumpMethod method, const TechniqueOptions& options) {
+namespace {
+
+std::unique_ptr<Technique> makeTechniqueWithDefaults(BumpMethod method, const TechniqueOptions& options) {
     switch (method) {
         case BumpMethod::Normal: return makeNormalTechnique();
         case BumpMethod::Parallax: return makeParallaxTechnique();
@@ -20,6 +23,14 @@ std::unique_ptr<Technique> makeTechnique(BumpMethod method, const TechniqueOptio
         case BumpMethod::None: return nullptr;
     }
     return nullptr;
+}
+
+}  // namespace
+
+std::unique_ptr<Technique> makeTechnique(BumpMethod method, const TechniqueOptions& options) {
+    std::unique_ptr<Technique> technique = makeTechniqueWithDefaults(method, options);
+    if (auto* height = dynamic_cast<HeightTechnique*>(technique.get())) height->setLayerScale(options.layerScale);
+    return technique;
 }
 
 bool isImplemented(BumpMethod method) { return method == BumpMethod::None || makeTechnique(method) != nullptr; }

@@ -23,6 +23,10 @@ struct TechniqueOptions {
     EmbossVariant embossVariant = EmbossVariant::Modulate3;
     /// Length of the emboss shift in texels of the height texture (Castle demo's EmbossScale).
     float embossShiftTexels = 1.5f;
+    /// Multiplies every layer count of the layered height marches (steep, steep-shadow,
+    /// relief: view and shadow layers; spec/techniques.md "Layer scale"), for the trade-off
+    /// bench's step sweep. 1 = the documented counts; results stay clamped to [1, 64].
+    float layerScale = 1.0f;
 };
 
 }  // namespace bumpview::renderer

@@ -3,7 +3,9 @@
 #include <string>
 #include <string_view>
 
+#include "internal/gl.h"
 #include "internal/shader_sources.h"
+#include "renderer/program_cache.h"
 #include "renderer/technique.h"
 
 namespace bumpview::renderer {
@@ -34,10 +36,16 @@ public:
     bool key(const scene::ShapeInstance&, ShaderKey&) const override { return true; }
 
     std::string_view fragmentHooks() const override { return hooks_; }
+    void bind(const DrawContext& context) const override {
+        glUniform1f(context.program->uniform("bumpLayerScale"), layerScale_);
+    }
+    /// TechniqueOptions::layerScale; a uniform, so changing it compiles nothing.
+    void setLayerScale(float scale) { layerScale_ = scale; }
 
 private:
     BumpMethod method_;
     std::string hooks_;
+    float layerScale_ = 1.0f;
 };
 
 }  // namespace bumpview::renderer

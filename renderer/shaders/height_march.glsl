@@ -51,12 +51,16 @@ vec3 bumpMappedNormal(BumpSurface s, vec2 uv) {
 // max(v.z, BUMP_MIN_COSINE) for a tangent-space direction v.
 float bumpClampedCosine(vec3 v) { return max(v.z, BUMP_MIN_COSINE); }
 
+// TechniqueOptions::layerScale (1 = the documented counts), set by HeightTechnique::bind.
+uniform float bumpLayerScale;
+
 // Layers of a march along a direction whose tangent-space z is `cosine`:
-// round(mix(maxLayers, minLayers, cosine)), kept in [1, BUMP_MAX_LAYERS] whatever the
-// inputs (the clamp also guards drivers that mis-evaluate the mix, Castle PR #326).
+// round(mix(maxLayers, minLayers, cosine)·layerScale), kept in [1, BUMP_MAX_LAYERS] whatever
+// the inputs (the clamp also guards drivers that mis-evaluate the mix, Castle PR #326; a NaN
+// scale fails the comparison and gives 1 layer).
 int bumpLayerCount(float cosine, int minLayers, int maxLayers) {
-    float layers = floor(mix(float(maxLayers), float(minLayers), clamp(cosine, 0.0, 1.0)) + 0.5);
-    return clamp(int(layers), 1, BUMP_MAX_LAYERS);
+    float layers = floor(mix(float(maxLayers), float(minLayers), clamp(cosine, 0.0, 1.0)) * bumpLayerScale + 0.5);
+    return layers >= 1.0 ? min(int(min(layers, float(BUMP_MAX_LAYERS))), BUMP_MAX_LAYERS) : 1;
 }
 
 // The result of a march: the first layer at or below the surface (uv, layer,

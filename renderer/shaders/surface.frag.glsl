@@ -55,6 +55,8 @@ float bumpHeight(vec2 uv) {
 // colour under BUMP_COUNT_TAPS (spec/techniques.md, "Cost").
 int bumpTaps = 0;
 
+//@MULTITEXTURE
+
 //@BUMP_HOOKS
 
 void main() {
@@ -115,6 +117,8 @@ void main() {
 #endif
 
     vec3 color = materialEmissive;
+    vec3 specularSum = vec3(0.0);  // kept apart: MultiTexture stages act on the rest only
+    float firstShadow = -1.0;  // light 0's bumpShadow factor, for BUMP_OUTPUT_UV
     for (int i = 0; i < lightCount; ++i) {
         vec3 l;
         float attenuation = 1.0;
@@ -143,18 +147,33 @@ void main() {
         float shadow = 1.0;
         if (nDotL > 0.0) {
             shadow = bumpShadow(s, shiftedUV, s.tangentFromEye * l);
+            if (i == 0) firstShadow = shadow;
             diffuse = lightIntensities[i].y * diffuseColor * nDotL;
             vec3 h = normalize(l + toEye);
             float nDotH = max(dot(normal, h), 0.0);
             specular = lightIntensities[i].y * materialSpecular * pow(nDotH, max(materialShininess * 128.0, 1e-4));
         }
-        color += attenuation * spot * lightColor[i] * (ambient + shadow * (diffuse + specular));
+        vec3 received = attenuation * spot * lightColor[i];
+        color += received * (ambient + shadow * diffuse);
+        specularSum += received * shadow * specular;
     }
-    outColor = vec4(clamp(color, 0.0, 1.0), clamp(alpha, 0.0, 1.0));
+#ifdef MULTITEXTURE_STAGES
+    // The stages act on the lit diffuse colour (stage 0's "current" and the DIFFUSE source);
+    // specular is added after them, as X3D adds it unmodulated (spec/multitexture.md).
+    multiTextureShift = shiftedUV - vBumpUV;  // stages on the bump set follow the parallax shift
+    vec4 litDiffuse = vec4(clamp(color, 0.0, 1.0), clamp(alpha, 0.0, 1.0));
+    vec4 combined = multiTextureCombine(litDiffuse, litDiffuse, vec4(clamp(specularSum, 0.0, 1.0), litDiffuse.a));
+    outColor = vec4(clamp(combined.rgb + specularSum, 0.0, 1.0), combined.a);
+#else
+    outColor = vec4(clamp(color + specularSum, 0.0, 1.0), clamp(alpha, 0.0, 1.0));
+#endif
 #ifdef BUMP_COUNT_TAPS
 #ifdef HAS_DIFFUSE_TEXTURE
     ++bumpTaps;
 #endif
     outColor = vec4(float(bumpTaps), 0.0, 0.0, 1.0);
+#endif
+#ifdef BUMP_OUTPUT_UV
+    outColor = vec4(shiftedUV, firstShadow, 1.0);
 #endif
 }

@@ -9,6 +9,22 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
     LABELS gl)
   target_compile_definitions(renderer_gltests PRIVATE
     BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
+  # The height-field techniques (parallax family): goldens in tests/data/techniques.
+  bumpview_add_test(renderer_height_technique_gltests
+    SOURCES
+      gl_test_context.cpp
+      technique_height_gltest.cpp
+    LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
+    LABELS gl)
+  target_compile_definitions(renderer_height_technique_gltests PRIVATE
+    BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/technique_output")
+  # Numerical stability of every technique at the extremes (spec/tradeoff.md "Stability").
+  bumpview_add_test(renderer_stability_gltests
+    SOURCES
+      gl_test_context.cpp
+      stability_gltest.cpp
+    LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
+    LABELS gl)
   # The fixed-function techniques (emboss, dot3, dot3-cubemap) and displace: goldens in tests/data/techniques_ff.
   bumpview_add_test(renderer_fixed_technique_gltests
     SOURCES
@@ -21,15 +37,15 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
     LABELS gl)
   target_compile_definitions(renderer_fixed_technique_gltests PRIVATE
     BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/technique_ff_output")
-  # The height-field techniques (parallax family): goldens in tests/data/techniques.
-  bumpview_add_test(renderer_height_technique_gltests
+  # MultiTexture: per-mode formulas and Castle's multi_texturing worlds (spec/multitexture.md).
+  bumpview_add_test(renderer_multitexture_gltests
     SOURCES
       gl_test_context.cpp
-      technique_height_gltest.cpp
+      multitexture_gltest.cpp
     LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
     LABELS gl)
-  target_compile_definitions(renderer_height_technique_gltests PRIVATE
-    BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/technique_output")
+  target_compile_definitions(renderer_multitexture_gltests PRIVATE
+    BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/multitexture_output")
 endif()
 bumpview_add_test(renderer_tests
   SOURCES

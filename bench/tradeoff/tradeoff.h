@@ -1,0 +1,20 @@
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+
+namespace bumpview::bench {
+
+/// What `bumpview bench tradeoff` runs (spec/tradeoff.md has the method and the metrics).
+struct TradeoffOptions {
+    bool quick = false;              ///< Fewer angles, scales, steps and pixels: under 3 minutes on 2 cores.
+    std::filesystem::path outputDir; ///< Receives tradeoff.csv, tradeoff.md and tradeoff.png.
+};
+
+/// Renders every technique and its ground truth over the sweep, measures accuracy and cost on
+/// the same frames and writes the results. Needs no current context: it creates its own
+/// OSMesa one. Progress and problems go to `log`; returns false when a result is missing
+/// (a world failed to load, GL failed, the plot script failed).
+bool runTradeoff(const TradeoffOptions& options, std::ostream& log);
+
+}  // namespace bumpview::bench
