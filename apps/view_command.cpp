@@ -13,12 +13,14 @@
 
 #include "core/diagnostics.h"
 #include "imaging/image_io.h"
+#include "imaging/text_panel.h"
 #include "parser/load.h"
 #include "platform/glfw_window.h"
 #include "renderer/camera.h"
 #include "renderer/gl_loader.h"
 #include "renderer/navigation.h"
 #include "renderer/offscreen_target.h"
+#include "renderer/overlay.h"
 #include "renderer/renderer.h"
 #include "renderer/technique.h"
 #include "scene/world_view.h"
@@ -44,7 +46,8 @@ bool savePixels(const std::vector<std::uint8_t>& pixels, int width, int height, 
 
 constexpr const char* kHelp =
     "keys: Esc/Q quit, N Examine/Walk, R reset view, V/Shift+V next/previous viewpoint, M/Shift+M next/previous "
-    "method, I/J/K/L rotate the light, arrows or W/A/S/D move, P or F12 screenshot; mouse: left drag orbit/turn, "
+    "method, I/J/K/L rotate the light, arrows or W/A/S/D move, O overlay on/off, P or F12 screenshot (of what the "
+    "window shows); mouse: left drag orbit/turn, "
     "right drag pan, wheel zoom";
 
 }  // namespace
@@ -137,7 +140,13 @@ void addViewCommand(CLI::App& app) {
             double lastX = 0.0, lastY = 0.0;
             int screenshotCount = 0;
             int frame = 0;
-            double frameMs = 0.0;
+            // The overlay's frame time is the mean over about half a second, so it can be read.
+            renderer::Overlay overlay(diagnostics);
+            bool showOverlay = true;
+            bool overlayFontFailed = false;
+            double frameMsSum = 0.0;
+            int framesSummed = 0;
+            auto overlayDue = Clock::now();
             auto screenshot = [&](const std::string& path) {
                 renderer::bindDefaultFramebuffer();
                 const std::vector<std::uint8_t> pixels = renderer::readFramebufferRgba8(fbWidth, fbHeight);
@@ -202,6 +211,7 @@ void addViewCommand(CLI::App& app) {
                             case keys::kLeft: navigator.move(0.0f, -1.0f); break;
                             case 'D':
                             case keys::kRight: navigator.move(0.0f, 1.0f); break;
+                            case 'O': showOverlay = !showOverlay; break;
                             case 'P':
                             case keys::kF12:
                                 screenshot("bumpview-screenshot-" + std::to_string(++screenshotCount) + ".png");
@@ -217,18 +227,35 @@ void addViewCommand(CLI::App& app) {
                 const auto start = Clock::now();
                 renderer.drawFrame(navigator.camera());
                 renderer::finishGl();
-                frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+                frameMsSum += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+                ++framesSummed;
                 ++frame;
-                // The overlay is the window title (no text rendering in the window).
-                if (frame % 10 == 1) {
-                    char title[256];
-                    std::snprintf(title, sizeof title, "bumpview — %s — %.*s — %s — %.2f ms/frame",
-                                  options->world.c_str(),
-                                  static_cast<int>(renderer::bumpMethodName(renderer.method()).size()),
-                                  renderer::bumpMethodName(renderer.method()).data(),
-                                  navigator.mode() == renderer::Navigator::Mode::Examine ? "Examine" : "Walk", frameMs);
-                    window->setTitle(title);
+                if (Clock::now() >= overlayDue) {
+                    const double meanMs = frameMsSum / framesSummed;
+                    char timing[64];
+                    std::snprintf(timing, sizeof timing, "%.2f ms/frame (%.0f FPS)", meanMs,
+                                  meanMs > 0.0 ? 1000.0 / meanMs : 0.0);
+                    const std::string viewpointName =
+                        viewpointIndex < 0 ? std::string("default view")
+                                           : "viewpoint " + std::to_string(viewpointIndex + 1) + " of " +
+                                                 std::to_string(world.viewpoints.size());
+                    const std::string mode =
+                        navigator.mode() == renderer::Navigator::Mode::Examine ? "Examine" : "Walk";
+                    // A font problem is reported once, not every half second.
+                    const imaging::Image panel = imaging::textPanel(
+                        {"method: " + std::string(renderer::bumpMethodName(renderer.method())) + "  (M: next)",
+                         mode + ", " + viewpointName, timing},
+                        {}, overlayFontFailed ? nullptr : &diagnostics);
+                    overlayFontFailed = overlayFontFailed || panel.empty();
+                    overlay.setImage(panel);
+                    window->setTitle("bumpview — " + options->world + " — " +
+                                     std::string(renderer::bumpMethodName(renderer.method())) + " — " + timing);
+                    printDiagnostics();
+                    frameMsSum = 0.0;
+                    framesSummed = 0;
+                    overlayDue = Clock::now() + std::chrono::milliseconds(500);
                 }
+                if (showOverlay) overlay.draw(fbWidth, fbHeight, 8);
                 const bool last = options->frames > 0 && frame >= options->frames;
                 if (last && !options->screenshot.empty()) screenshot(options->screenshot);
                 window->swapBuffers();

@@ -12,6 +12,7 @@ add_library(bumpview_imaging
   image_io.cpp
   normal_map.cpp
   pattern.cpp
+  text_panel.cpp
 )
 add_library(bumpview::imaging ALIAS bumpview_imaging)
 target_include_directories(bumpview_imaging PUBLIC

@@ -9,4 +9,5 @@ struct HeightMapOptions;
 struct CompareOptions;
 struct CompareResult;
 struct ContactSheetOptions;
+struct TextPanelOptions;
 }  // namespace bumpview::imaging

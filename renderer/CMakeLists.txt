@@ -26,6 +26,8 @@ set(BUMPVIEW_SHADERS
   shaders/unlit.frag.glsl
   shaders/background.vert.glsl
   shaders/background.frag.glsl
+  shaders/overlay.vert.glsl
+  shaders/overlay.frag.glsl
   shaders/multitexture.glsl
 )
 list(TRANSFORM BUMPVIEW_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE BUMPVIEW_SHADER_PATHS)
@@ -78,6 +80,7 @@ add_library(bumpview_renderer
   texture_cache.cpp
   offscreen_target.cpp
   renderer.cpp
+  overlay.cpp
   multitexture.cpp
 )
 add_library(bumpview::renderer ALIAS bumpview_renderer)

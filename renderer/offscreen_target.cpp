@@ -38,6 +38,13 @@ void OffscreenTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
+void OffscreenTarget::clear(float r, float g, float b, float a) const {
+    bind();
+    glClearColor(r, g, b, a);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
 std::vector<std::uint8_t> OffscreenTarget::readRgba8() const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
     return readFramebufferRgba8(width_, height_);

@@ -23,6 +23,8 @@ public:
     TargetFormat format() const { return format_; }
     /// Binds it as the draw and read framebuffer, with a matching viewport.
     void bind() const;
+    /// Binds it and clears colour to (r, g, b, a) and depth to 1.
+    void clear(float r, float g, float b, float a = 1.0f) const;
     /// RGBA, 8 bits per channel, row 0 at the TOP (image order, ready for a PNG).
     std::vector<std::uint8_t> readRgba8() const;
     /// RGBA floats, row 0 at the TOP.

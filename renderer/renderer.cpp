@@ -104,6 +104,7 @@ struct Renderer::Impl {
             case ProgramKind::Background:
                 return {{ShaderStage::Vertex, std::string(shaderSource("background.vert.glsl"))},
                         {ShaderStage::Fragment, std::string(shaderSource("background.frag.glsl"))}};
+            case ProgramKind::Overlay: break;  // Built and drawn by renderer/overlay.cpp.
         }
         return {};
     }

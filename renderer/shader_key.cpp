@@ -77,7 +77,7 @@ std::string definePrelude(const ShaderKey& key) {
 }
 
 std::string describe(const ShaderKey& key) {
-    static constexpr std::array<std::string_view, 3> kPrograms = {"surface", "unlit", "background"};
+    static constexpr std::array<std::string_view, 4> kPrograms = {"surface", "unlit", "background", "overlay"};
     std::string out{kPrograms[static_cast<std::size_t>(key.program)]};
     out += '/';
     out += bumpMethodName(key.bump);

@@ -40,6 +40,7 @@ enum class ProgramKind : std::uint8_t {
     Surface,     ///< Lit triangles (Material), with the technique hooks.
     Unlit,       ///< Triangles without Material, UnlitMaterial, lines and points.
     Background,  ///< Sky/ground gradient pass.
+    Overlay,     ///< Screen-space image over the frame (renderer/overlay.h).
 };
 
 /// One shader variant (STYLE.md snippet 4): which program, which bump technique

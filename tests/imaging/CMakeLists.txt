@@ -6,5 +6,6 @@ bumpview_add_test(imaging_tests
     image_io_test.cpp
     normal_map_test.cpp
     pattern_test.cpp
+    text_panel_test.cpp
   LIBRARIES bumpview::imaging bumpview::core
   LABELS imaging)
