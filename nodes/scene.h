@@ -21,6 +21,14 @@ enum class Encoding : std::uint8_t { Vrml2, X3dClassic, X3dXml };
 
 /// PROTO or EXTERNPROTO declaration. The body nodes belong to the Scene but are
 /// not roots; instances are expanded copies. The declaration is kept for writing.
+struct Route {
+    Node* fromNode = nullptr;
+    std::string fromField;
+    Node* toNode = nullptr;
+    std::string toField;
+    core::SourceLoc loc;
+};
+
 struct ProtoDeclaration {
     /// `IS` link: body node field <- interface field.
     struct IsLink {
@@ -34,18 +42,13 @@ struct ProtoDeclaration {
     std::unique_ptr<NodeType> type;   ///< The interface, as a node type.
     MFNode body;                      ///< PROTO only.
     std::vector<IsLink> links;
+    /// PROTO only: the ROUTEs of the body, between body nodes, kept for writing. Expansions
+    /// do not copy them: bumpview has no event runtime that would use them.
+    std::vector<Route> routes;
     std::vector<std::unique_ptr<ProtoDeclaration>> nested;  ///< PROTOs declared inside the body.
     /// EXTERNPROTO: the PROTO its URL resolved to, or nullptr (then instances
     /// fall back to the built-in type of the same name, if any).
     const ProtoDeclaration* resolved = nullptr;
-    core::SourceLoc loc;
-};
-
-struct Route {
-    Node* fromNode = nullptr;
-    std::string fromField;
-    Node* toNode = nullptr;
-    std::string toField;
     core::SourceLoc loc;
 };
 

@@ -299,6 +299,7 @@ struct ClassicWriter {
             writeNode(node, indent + 2);
             out += '\n';
         }
+        for (const nodes::Route& route : proto.routes) writeRoute(route, indent + 2);
         written.swap(outerWritten);
         indentTo(indent);
         out += "}\n";
@@ -342,11 +343,14 @@ struct ClassicWriter {
                 out += "EXPORT " + exported.localDef + (exported.asName.empty() ? std::string{} : " AS " + exported.asName) +
                        '\n';
         }
-        for (const nodes::Route& route : scene.routes()) {
-            if (route.fromNode == nullptr || route.toNode == nullptr) continue;
-            out += "ROUTE " + route.fromNode->defName() + '.' + route.fromField + " TO " + route.toNode->defName() + '.' +
-                   route.toField + '\n';
-        }
+        for (const nodes::Route& route : scene.routes()) writeRoute(route, 0);
+    }
+
+    void writeRoute(const nodes::Route& route, int indent) {
+        if (route.fromNode == nullptr || route.toNode == nullptr) return;
+        indentTo(indent);
+        out += "ROUTE " + route.fromNode->defName() + '.' + route.fromField + " TO " + route.toNode->defName() + '.' +
+               route.toField + '\n';
     }
 };
 

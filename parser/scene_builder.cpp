@@ -471,8 +471,13 @@ void SceneBuilder::addRoute(std::string_view fromDef, std::string_view fromField
     if (to == nullptr) context_.sink.error(loc, "ROUTE to undefined node " + quote(toDef));
     if (from == nullptr || to == nullptr) return;
     if (!routeFieldExists(*from, fromField, loc) || !routeFieldExists(*to, toField, loc)) return;
-    if (scopes_.size() > 1 || library_ != nullptr) return;
-    scene_.routes().push_back({from, std::string{fromField}, to, std::string{toField}, loc});
+    nodes::Route route{from, std::string{fromField}, to, std::string{toField}, loc};
+    if (nodes::ProtoDeclaration* proto = scopes_.back().proto) {
+        proto->routes.push_back(std::move(route));
+        return;
+    }
+    if (library_ != nullptr) return;
+    scene_.routes().push_back(std::move(route));
 }
 
 void SceneBuilder::addImport(std::string_view inlineDef, std::string_view exportedName, std::string_view asName,

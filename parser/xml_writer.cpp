@@ -184,10 +184,17 @@ struct XmlWriter {
             protoNames.insert(nested->name);
         }
         for (const Node* node : proto.body) writeNode(*node, "", indent + 4);
+        for (const nodes::Route& route : proto.routes) writeRoute(route, indent + 4);
         protoNames = outerNames;
         written.swap(outerWritten);
         line(indent + 2, "</ProtoBody>");
         line(indent, "</ProtoDeclare>");
+    }
+
+    void writeRoute(const nodes::Route& route, int indent) {
+        if (route.fromNode == nullptr || route.toNode == nullptr) return;
+        line(indent, "<ROUTE" + attribute("fromNode", route.fromNode->defName()) + attribute("fromField", route.fromField) +
+                         attribute("toNode", route.toNode->defName()) + attribute("toField", route.toField) + "/>");
     }
 
     static std::string declaration(const FieldSpec& spec) {
@@ -254,11 +261,7 @@ struct XmlWriter {
         for (const nodes::Export& exported : scene.exports())
             line(4, "<EXPORT" + attribute("localDEF", exported.localDef) +
                         (exported.asName.empty() ? std::string{} : attribute("AS", exported.asName)) + "/>");
-        for (const nodes::Route& route : scene.routes()) {
-            if (route.fromNode == nullptr || route.toNode == nullptr) continue;
-            line(4, "<ROUTE" + attribute("fromNode", route.fromNode->defName()) + attribute("fromField", route.fromField) +
-                        attribute("toNode", route.toNode->defName()) + attribute("toField", route.toField) + "/>");
-        }
+        for (const nodes::Route& route : scene.routes()) writeRoute(route, 4);
         line(2, "</Scene>");
         line(0, "</X3D>");
     }

@@ -3,6 +3,7 @@
 
 #include "parser/lexer.h"
 #include "parser/value_parser.h"
+#include "parser/writer.h"
 #include "tests/parser/parser_test_util.h"
 
 namespace bumpview::parser::test {
@@ -168,6 +169,43 @@ TEST(ClassicParser, Vrml2SpellingsAndRoutes) {
     EXPECT_EQ(instance.type().findField("go")->access, nodes::AccessType::InputOnly);
     ASSERT_EQ(instance.expansion().size(), 1u);
     EXPECT_EQ(instance.expansion()[0]->get<float>("radius"), 3.0f);
+}
+
+TEST(ClassicParser, RoutesInAProtoBodyAreKeptWithTheProtoAndWrittenBack) {
+    constexpr std::string_view kText =
+        "#X3D V3.2 utf8\nPROFILE Immersive\n"
+        "PROTO Blink [ ] { DEF T TimeSensor { loop TRUE } DEF M Material { }\n"
+        "  DEF C ColorInterpolator { key [ 0 1 ] keyValue [ 1 0 0, 0 0 1 ] }\n"
+        "  ROUTE T.fraction_changed TO C.set_fraction\n  ROUTE C.value_changed TO M.set_diffuseColor }\n"
+        "Blink { }\n";
+    const auto loaded = loadText(kText);
+    EXPECT_EQ(loaded->text(), "");
+    EXPECT_TRUE(loaded->scene->routes().empty());  // the body's routes are not the scene's
+    ASSERT_EQ(loaded->scene->protos().size(), 1u);
+    const nodes::ProtoDeclaration& proto = *loaded->scene->protos()[0];
+    ASSERT_EQ(proto.routes.size(), 2u);
+    EXPECT_EQ(proto.routes[0].fromNode, proto.body[0]);
+    EXPECT_EQ(proto.routes[0].toField, "set_fraction");
+    EXPECT_EQ(proto.routes[1].toNode, proto.body[1]);
+    EXPECT_EQ(proto.routes[1].fromField, "value_changed");
+    const std::string classic = writeClassic(*loaded->scene, nodes::Encoding::X3dClassic);
+    EXPECT_NE(classic.find("  ROUTE T.fraction_changed TO C.set_fraction\n  ROUTE C.value_changed TO "
+                           "M.set_diffuseColor\n}\n"),
+              std::string::npos)
+        << classic;
+    // Through XML and back: the routes stay inside the ProtoBody.
+    const auto again = loadText(writeXml(*loaded->scene));
+    EXPECT_EQ(again->text(), "");
+    ASSERT_EQ(again->scene->protos().size(), 1u);
+    EXPECT_EQ(again->scene->protos()[0]->routes.size(), 2u);
+    EXPECT_TRUE(again->scene->routes().empty());
+}
+
+TEST(ClassicParser, ARouteInAProtoBodyToAnOuterNodeIsAnError) {
+    const auto loaded = loadText(
+        "#X3D V3.2 utf8\nPROFILE Immersive\nDEF Outer Material { }\n"
+        "PROTO P [ ] { DEF T TimeSensor { } ROUTE T.isActive TO Outer.set_transparency }\n");
+    EXPECT_EQ(loaded->text(), "<in>:4:36: error: ROUTE to undefined node 'Outer'");
 }
 
 TEST(ClassicParser, NestedProtosExpandWithTheirOwnArguments) {
