@@ -64,6 +64,7 @@ void addRenderCommand(CLI::App& app) {
         std::string embossVariant = "modulate3";
         int frames = 1;
         bool stats = false;
+        bool flipGreen = false;
         double maxError = 1.0;
     };
     auto options = std::make_shared<Options>();
@@ -85,6 +86,8 @@ void addRenderCommand(CLI::App& app) {
                         "with --method auto: largest uv error (texels, 95th percentile) of the measured table")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    command->add_flag("--flip-green", options->flipGreen,
+                      "read normal maps as DirectX-style (green = down): negate n.y (spec/extension.md)");
     command->add_option("--emboss-variant", options->embossVariant,
                         "emboss combiner set-up: modulate3, modulate2-blend or add (spec/techniques.md)")
         ->capture_default_str();
@@ -154,6 +157,7 @@ void addRenderCommand(CLI::App& app) {
             renderer::RendererOptions rendererOptions;
             rendererOptions.method = *method;
             rendererOptions.technique.embossVariant = *embossVariant;
+            rendererOptions.flipGreen = options->flipGreen;
             const renderer::Camera autoCamera = renderer::initialCamera(world, viewpointIndex, width, height);
             if (automatic) {
                 // Per shape: the cheapest measured configuration under --max-error at its view angle and

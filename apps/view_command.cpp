@@ -60,6 +60,7 @@ void addViewCommand(CLI::App& app) {
         std::string method = "none";
         int frames = 0;
         std::string screenshot;
+        bool flipGreen = false;
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand("view", std::string("Show a world in a window (GLFW). ") + kHelp);
@@ -69,6 +70,8 @@ void addViewCommand(CLI::App& app) {
     command->add_option("--method", options->method, "bump-mapping technique (M cycles)")->capture_default_str();
     command->add_option("--frames", options->frames, "close after this many frames (0: run until closed)")
         ->check(CLI::Range(0, 100000000));
+    command->add_flag("--flip-green", options->flipGreen,
+                      "read normal maps as DirectX-style (green = down): negate n.y (spec/extension.md)");
     command->add_option("--screenshot", options->screenshot, "write the last frame to this PNG when closing");
     command->callback([options] {
         int width = 0, height = 0;
@@ -115,6 +118,7 @@ void addViewCommand(CLI::App& app) {
         {
             renderer::RendererOptions rendererOptions;
             rendererOptions.method = *requested;
+            rendererOptions.flipGreen = options->flipGreen;
             renderer::Renderer renderer(diagnostics, rendererOptions);
             progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
             renderer.setWorld(world, sources);

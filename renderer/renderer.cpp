@@ -148,7 +148,7 @@ const Statistics& Renderer::statistics() const {
 void Renderer::setWorld(const scene::WorldView& world, const core::SourceManager& sources) {
     impl_->world = &world;
     impl_->sources = &sources;
-    impl_->textures = std::make_unique<TextureCache>(sources, *impl_->sink);
+    impl_->textures = std::make_unique<TextureCache>(sources, *impl_->sink, impl_->options.flipGreen);
     impl_->meshes.clear();
     impl_->cpuMeshes.clear();
     // A fresh technique: whatever it cached for the previous world's meshes goes.
@@ -257,7 +257,7 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     }
 
     if (item.lit && bumped) {
-        const GpuTexture& normalMap = textures->get(*shape.bump.normalMap, statistics);
+        const GpuTexture& normalMap = textures->get(*shape.bump.normalMap, statistics, TextureRole::NormalMap);
         const GpuTexture* heightMap = shape.bump.heightMap ? &textures->get(*shape.bump.heightMap, statistics) : nullptr;
         if (normalMap.ok() && mesh->texCoordSets > shape.bump.texCoordSet) {
             key.bump = technique->method();

@@ -25,6 +25,9 @@ struct RendererOptions {
     /// colour: (u', v', shadow factor of light 0 or −1 where its bumpShadow hook did not run, 1).
     /// Read it from an Rgba32F target. spec/tradeoff.md "Debug output".
     bool outputShiftedUV = false;
+    /// `--flip-green`: every normal map is read as DirectX-style (green = down): n.y is
+    /// negated after decoding (spec/extension.md §2), done once when the map is uploaded.
+    bool flipGreen = false;
 };
 
 /// Draws a scene::WorldView with the X3D lighting model (spec/rendering.md) into

@@ -84,12 +84,13 @@ GLint wrapMode(const std::string& mode, bool repeatFallback) {
 
 }  // namespace
 
-const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statistics) {
-    auto found = textures_.find(&node);
+const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statistics, TextureRole role) {
+    const Key key{&node, flipGreen_ && role == TextureRole::NormalMap};
+    auto found = textures_.find(key);
     if (found != textures_.end()) return *found->second;
     auto entry = std::make_unique<GpuTexture>();
     GpuTexture& result = *entry;
-    textures_.emplace(&node, std::move(entry));
+    textures_.emplace(key, std::move(entry));
 
     Texels texels;
     bool loaded = false;
@@ -147,6 +148,11 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
                          texels.bytes.begin() + static_cast<std::ptrdiff_t>(i + to));
         texels.bytes.swap(bytes);
         texels.channels = to;
+    }
+    if (key.flipGreen && texels.channels >= 3) {
+        const auto stride = static_cast<std::size_t>(texels.channels);
+        for (std::size_t i = 1; i < texels.bytes.size(); i += stride)
+            texels.bytes[i] = static_cast<std::uint8_t>(255 - texels.bytes[i]);
     }
     if (texels.channels == 2 || texels.channels == 4) {
         for (std::size_t i = static_cast<std::size_t>(texels.channels) - 1; i < texels.bytes.size(); i += texels.channels) {

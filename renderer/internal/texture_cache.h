@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -24,21 +26,42 @@ struct GpuTexture {
     bool ok() const { return texture.id() != 0; }
 };
 
-/// Textures keyed by texture node: each ImageTexture/PixelTexture is decoded and
-/// uploaded once, with mipmaps. Failures are cached too (warned once).
+/// What a texture is sampled for.
+enum class TextureRole : std::uint8_t {
+    Color,      ///< Colours and every other use: texels as stored.
+    NormalMap,  ///< A normal map: green is inverted when the cache flips green.
+};
+
+/// Textures keyed by texture node and role: each ImageTexture/PixelTexture is decoded
+/// and uploaded once, with mipmaps (twice only when one node is both a normal map and
+/// something else while green is flipped). Failures are cached too (warned once).
 class TextureCache {
 public:
-    TextureCache(const core::SourceManager& sources, core::DiagnosticSink& sink) : sources_{&sources}, sink_{&sink} {}
+    /// `flipGreenNormalMaps`: normal maps get G' = 255 − G at upload, which negates the
+    /// decoded n.y exactly (RendererOptions::flipGreen).
+    TextureCache(const core::SourceManager& sources, core::DiagnosticSink& sink, bool flipGreenNormalMaps = false)
+        : sources_{&sources}, sink_{&sink}, flipGreen_{flipGreenNormalMaps} {}
     /// The texture of `node` (ImageTexture, PixelTexture), uploading it the first time.
     /// Unsupported node types and images that cannot be loaded give a warning at the
     /// node and a GpuTexture with ok() false. Expects: a current context.
-    const GpuTexture& get(const nodes::Node& node, Statistics& statistics);
+    const GpuTexture& get(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
     void clear() { textures_.clear(); }
 
 private:
+    struct Key {
+        const nodes::Node* node;
+        bool flipGreen;
+        bool operator==(const Key&) const = default;
+    };
+    struct KeyHash {
+        std::size_t operator()(const Key& key) const {
+            return std::hash<const nodes::Node*>{}(key.node) ^ static_cast<std::size_t>(key.flipGreen);
+        }
+    };
     const core::SourceManager* sources_;
     core::DiagnosticSink* sink_;
-    std::unordered_map<const nodes::Node*, std::unique_ptr<GpuTexture>> textures_;
+    bool flipGreen_;
+    std::unordered_map<Key, std::unique_ptr<GpuTexture>, KeyHash> textures_;
 };
 
 }  // namespace bumpview::renderer

@@ -3,6 +3,7 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
   bumpview_add_test(renderer_gltests
     SOURCES
       gl_test_context.cpp
+      flip_green_gltest.cpp
       overlay_gltest.cpp
       render_gltest.cpp
       statistics_gltest.cpp

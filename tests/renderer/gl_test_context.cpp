@@ -50,9 +50,14 @@ std::unique_ptr<LoadedWorld> loadWorldString(const std::string& text) {
 
 RenderResult renderWorld(LoadedWorld& world, int width, int height, renderer::BumpMethod method, int frames,
                          renderer::TargetFormat format) {
-    RenderResult result;
     renderer::RendererOptions options;
     options.method = method;
+    return renderWorld(world, width, height, options, frames, format);
+}
+
+RenderResult renderWorld(LoadedWorld& world, int width, int height, const renderer::RendererOptions& options,
+                         int frames, renderer::TargetFormat format) {
+    RenderResult result;
     renderer::Renderer renderer(world.diagnostics, options);
     renderer.setWorld(world.world, world.sources);
     renderer::OffscreenTarget target(width, height, format);

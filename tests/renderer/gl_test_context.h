@@ -39,5 +39,8 @@ struct RenderResult {
 RenderResult renderWorld(LoadedWorld& world, int width, int height,
                          renderer::BumpMethod method = renderer::BumpMethod::None, int frames = 1,
                          renderer::TargetFormat format = renderer::TargetFormat::Rgba8);
+/// The same with every renderer option given.
+RenderResult renderWorld(LoadedWorld& world, int width, int height, const renderer::RendererOptions& options,
+                         int frames = 1, renderer::TargetFormat format = renderer::TargetFormat::Rgba8);
 
 }  // namespace bumpview::testing
