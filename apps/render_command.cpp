@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -19,8 +18,7 @@
 #include "renderer/auto_method.h"
 #include "renderer/camera.h"
 #include "renderer/gl_loader.h"
-#include "renderer/offscreen_target.h"
-#include "renderer/renderer.h"
+#include "renderer/offscreen_render.h"
 #include "renderer/technique.h"
 #include "scene/world_view.h"
 
@@ -144,71 +142,47 @@ void addRenderCommand(CLI::App& app) {
             throw CLI::RuntimeError(1);
         }
 
-        std::vector<double> frameMs;
-        renderer::Statistics statistics;
-        std::size_t maxUploadsAfterFirst = 0;
-        double prepareMs = 0.0;
-        std::vector<std::uint8_t> pixels;
-        renderer::BumpMethod usedMethod = *method;
-        {
-            renderer::RendererOptions rendererOptions;
-            rendererOptions.method = *method;
-            rendererOptions.technique.embossVariant = *embossVariant;
-            const renderer::Camera autoCamera = renderer::initialCamera(world, viewpointIndex, width, height);
-            if (automatic) {
-                // Per shape: the cheapest measured configuration under --max-error at its view angle and
-                // heightMapScale (spec/tradeoff.md "Auto"). The renderer runs one technique per frame, so the
-                // frame uses the most expensive shape's choice, which keeps every shape under the bound.
-                const renderer::AutoMethodTable& table = renderer::AutoMethodTable::builtIn();
-                std::optional<renderer::AutoChoice> frameChoice;
-                for (const scene::ShapeInstance& shape : world.shapes) {
-                    if (shape.bump.source == scene::NormalMapSource::None) continue;
-                    const double angle = renderer::shapeViewAngleDegrees(shape.worldBounds, autoCamera.position);
-                    const renderer::AutoChoice choice = table.choose(angle, shape.bump.heightScale, options->maxError);
-                    std::cerr << "bumpview render: note: auto: shape at " << angle << "° with heightMapScale "
-                              << shape.bump.heightScale << ": " << renderer::bumpMethodName(choice.method)
-                              << (choice.steps ? "/" + std::to_string(choice.steps) : "") << ", uv error p95 "
-                              << choice.expectedError << " texels, " << choice.taps << " taps"
-                              << (choice.withinBound ? "" : " (nothing measured meets --max-error: most accurate)")
-                              << '\n';
-                    if (!frameChoice || choice.taps > frameChoice->taps) frameChoice = choice;
-                }
-                if (frameChoice) {
-                    rendererOptions.method = frameChoice->method;
-                    rendererOptions.technique.layerScale = frameChoice->layerScale;
-                }
+        renderer::RendererOptions rendererOptions;
+        rendererOptions.method = *method;
+        rendererOptions.technique.embossVariant = *embossVariant;
+        const renderer::Camera camera = renderer::initialCamera(world, viewpointIndex, width, height);
+        if (automatic) {
+            // Per shape: the cheapest measured configuration under --max-error at its view angle and
+            // heightMapScale (spec/tradeoff.md "Auto"). The renderer runs one technique per frame, so the
+            // frame uses the most expensive shape's choice, which keeps every shape under the bound.
+            const renderer::AutoMethodTable& table = renderer::AutoMethodTable::builtIn();
+            std::optional<renderer::AutoChoice> frameChoice;
+            for (const scene::ShapeInstance& shape : world.shapes) {
+                if (shape.bump.source == scene::NormalMapSource::None) continue;
+                const double angle = renderer::shapeViewAngleDegrees(shape.worldBounds, camera.position);
+                const renderer::AutoChoice choice = table.choose(angle, shape.bump.heightScale, options->maxError);
+                std::cerr << "bumpview render: note: auto: shape at " << angle << "° with heightMapScale "
+                          << shape.bump.heightScale << ": " << renderer::bumpMethodName(choice.method)
+                          << (choice.steps ? "/" + std::to_string(choice.steps) : "") << ", uv error p95 "
+                          << choice.expectedError << " texels, " << choice.taps << " taps"
+                          << (choice.withinBound ? "" : " (nothing measured meets --max-error: most accurate)")
+                          << '\n';
+                if (!frameChoice || choice.taps > frameChoice->taps) frameChoice = choice;
             }
-            renderer::Renderer renderer(diagnostics, rendererOptions);
-            progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
-            const auto prepareStart = Clock::now();
-            renderer.setWorld(world, sources);
-            prepareMs = millisecondsSince(prepareStart);
-            renderer::OffscreenTarget target(width, height);
-            const renderer::Camera& camera = autoCamera;
-            for (int frame = 0; frame < options->frames; ++frame) {
-                target.bind();
-                const auto frameStart = Clock::now();
-                renderer.drawFrame(camera);
-                renderer::finishGl();
-                frameMs.push_back(millisecondsSince(frameStart));
-                if (frame > 0)
-                    maxUploadsAfterFirst = std::max(maxUploadsAfterFirst, renderer.statistics().bufferUploadsLastFrame);
+            if (frameChoice) {
+                rendererOptions.method = frameChoice->method;
+                rendererOptions.technique.layerScale = frameChoice->layerScale;
             }
-            pixels = target.readRgba8();
-            statistics = renderer.statistics();
-            usedMethod = renderer.method();
         }
+        progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
+        const renderer::OffscreenRender render =
+            renderer::renderWorldOffscreen(world, sources, camera, rendererOptions, options->frames, diagnostics);
+        const renderer::Statistics& statistics = render.statistics;
         failed = failed || diagnostics.hasErrors();
         printDiagnostics();
 
         imaging::Image image(width, height, 4);
-        for (std::size_t i = 0; i < pixels.size(); ++i) image.pixels()[i] = static_cast<float>(pixels[i]) / 255.0f;
+        for (std::size_t i = 0; i < render.rgba.size(); ++i)
+            image.pixels()[i] = static_cast<float>(render.rgba[i]) / 255.0f;
         if (!imaging::savePng(image, options->output, diagnostics)) failed = true;
         printDiagnostics();
 
         if (options->stats) {
-            std::vector<double> sorted = frameMs;
-            std::sort(sorted.begin(), sorted.end());
             const nlohmann::json gpuBytes = {
                 {"positions", statistics.gpuBytes.positions}, {"normals", statistics.gpuBytes.normals},
                 {"texcoords", statistics.gpuBytes.texCoords}, {"colors", statistics.gpuBytes.colors},
@@ -217,7 +191,7 @@ void addRenderCommand(CLI::App& app) {
             const nlohmann::json json = {
                 {"world", options->world},
                 {"method", options->method},
-                {"method_used", renderer::bumpMethodName(usedMethod)},
+                {"method_used", renderer::bumpMethodName(render.methodUsed)},
                 {"size", {width, height}},
                 {"gl_renderer", info.renderer},
                 {"times_ms",
@@ -225,9 +199,9 @@ void addRenderCommand(CLI::App& app) {
                   {"scene", sceneMs},
                   {"geometry", statistics.geometrySeconds * 1000.0},
                   {"upload", statistics.uploadSeconds * 1000.0},
-                  {"prepare_total", prepareMs},
-                  {"first_frame", frameMs.front()},
-                  {"median_frame", sorted[sorted.size() / 2]}}},
+                  {"prepare_total", render.prepareMilliseconds},
+                  {"first_frame", render.frameMilliseconds.front()},
+                  {"median_frame", render.medianFrameMilliseconds()}}},
                 {"frames", options->frames},
                 {"shapes", world.shapes.size()},
                 {"programs_compiled", statistics.programsCompiled},
@@ -237,7 +211,7 @@ void addRenderCommand(CLI::App& app) {
                 {"texture_bytes", statistics.textureBytes},
                 {"buffer_uploads_total", statistics.bufferUploads},
                 {"buffer_uploads_per_frame_after_first",
-                 options->frames > 1 ? nlohmann::json(maxUploadsAfterFirst) : nlohmann::json(nullptr)},
+                 options->frames > 1 ? nlohmann::json(render.maxBufferUploadsAfterFirstFrame) : nlohmann::json(nullptr)},
                 {"draw_calls_per_frame", statistics.drawCallsLastFrame},
                 {"triangles_per_frame", statistics.trianglesLastFrame},
                 {"gpu_bytes", gpuBytes}};

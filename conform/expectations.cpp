@@ -69,8 +69,10 @@ Expectations Expectations::load(const std::filesystem::path& path, core::SourceM
         if (lineEnd == std::string_view::npos) lineEnd = text.size();
         std::string_view line = text.substr(lineStart, lineEnd - lineStart);
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        const auto at = [&](std::size_t offsetInLine) {
-            return core::SourceLoc{fileId, static_cast<std::uint32_t>(lineStart + offsetInLine)};
+        // The row's own start: lineStart moves on to the next row below, before any cell is checked.
+        const std::size_t rowStart = lineStart;
+        const auto at = [fileId, rowStart](std::size_t offsetInLine) {
+            return core::SourceLoc{fileId, static_cast<std::uint32_t>(rowStart + offsetInLine)};
         };
         lineStart = lineEnd + 1;
         if (line.empty() || line.front() == '#') continue;

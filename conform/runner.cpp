@@ -14,8 +14,7 @@
 #include "platform/osmesa_context.h"
 #include "renderer/camera.h"
 #include "renderer/gl_loader.h"
-#include "renderer/offscreen_target.h"
-#include "renderer/renderer.h"
+#include "renderer/offscreen_render.h"
 #include "renderer/technique.h"
 #include "scene/world_view.h"
 
@@ -141,31 +140,14 @@ void runOne(WorldResult& result, const RunOptions& options, Gl& gl, std::size_t 
         return;
     }
 
-    std::vector<std::uint8_t> pixels;
-    {
-        renderer::RendererOptions rendererOptions;
-        rendererOptions.method = result.method;
-        renderer::Renderer renderer(diagnostics, rendererOptions);
-        const auto prepareStart = Clock::now();
-        renderer.setWorld(world, sources);
-        result.prepareMilliseconds = millisecondsSince(prepareStart);
-        renderer::OffscreenTarget target(result.width, result.height);
-        const renderer::Camera camera =
-            renderer::initialCamera(world, world.boundViewpoint, result.width, result.height);
-        std::vector<double> frameTimes;
-        for (int frame = 0; frame < std::max(1, options.frames); ++frame) {
-            target.bind();
-            const auto frameStart = Clock::now();
-            renderer.drawFrame(camera);
-            renderer::finishGl();
-            frameTimes.push_back(millisecondsSince(frameStart));
-        }
-        std::sort(frameTimes.begin(), frameTimes.end());
-        result.frameMilliseconds = frameTimes[frameTimes.size() / 2];
-        pixels = target.readRgba8();
-    }
-    const std::string glErrors = renderer::takeGlErrors();
-    if (!glErrors.empty()) diagnostics.error({}, "OpenGL reported errors while rendering: " + glErrors);
+    renderer::RendererOptions rendererOptions;
+    rendererOptions.method = result.method;
+    const renderer::Camera camera = renderer::initialCamera(world, world.boundViewpoint, result.width, result.height);
+    const renderer::OffscreenRender offscreen = renderer::renderWorldOffscreen(
+        world, sources, camera, rendererOptions, std::max(1, options.frames), diagnostics);
+    result.prepareMilliseconds = offscreen.prepareMilliseconds;
+    result.frameMilliseconds = offscreen.medianFrameMilliseconds();
+    const std::vector<std::uint8_t>& pixels = offscreen.rgba;
     collectDiagnostics(diagnostics, sources, result);
 
     imaging::Image render(result.width, result.height, 3);

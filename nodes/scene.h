@@ -35,9 +35,11 @@ struct ProtoDeclaration {
     MFNode body;                      ///< PROTO only.
     std::vector<IsLink> links;
     std::vector<std::unique_ptr<ProtoDeclaration>> nested;  ///< PROTOs declared inside the body.
-    /// EXTERNPROTO: the PROTO its URL resolved to, or nullptr (then instances
-    /// fall back to the built-in type of the same name, if any).
+    /// EXTERNPROTO: the PROTO its URL resolved to, or nullptr.
     const ProtoDeclaration* resolved = nullptr;
+    /// EXTERNPROTO that no URL resolved: the built-in node type of the same name when it has
+    /// every interface field with the same type (its instances are nodes of that type), else nullptr.
+    const NodeType* builtin = nullptr;
     core::SourceLoc loc;
 };
 

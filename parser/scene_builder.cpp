@@ -75,17 +75,15 @@ bool SceneBuilder::beginNode(std::string_view typeName, std::string_view defName
         return false;
     }
     const ProtoDeclaration* proto = findProto(typeName);
+    const ProtoDeclaration* boundExtern = nullptr;
     const NodeType* type = nullptr;
     if (proto != nullptr) {
         type = proto->type.get();
-        if (proto->external && proto->resolved == nullptr) {
-            // An EXTERNPROTO whose URLs gave nothing stands for the built-in node of that name,
-            // as browsers do for urn:web3d / urn:castle-engine extensions (KambiAppearance).
-            const NodeType* builtin = NodeRegistry::standard().find(typeName);
-            if (builtin != nullptr && !builtin->isAbstract()) {
-                type = builtin;
-                proto = nullptr;
-            }
+        if (proto->builtin != nullptr) {
+            // A node of the built-in type; its fields are still checked against the interface (beginField).
+            type = proto->builtin;
+            boundExtern = proto;
+            proto = nullptr;
         }
     } else {
         type = NodeRegistry::standard().find(typeName);
@@ -107,6 +105,7 @@ bool SceneBuilder::beginNode(std::string_view typeName, std::string_view defName
     Frame& frame = frames_.emplace_back();
     frame.kind = FrameKind::Node;
     frame.node = &node;
+    frame.boundExtern = boundExtern;
     return true;
 }
 
@@ -145,12 +144,24 @@ const FieldSpec* SceneBuilder::beginField(std::string_view name, core::SourceLoc
     Frame& frame = frames_.back();
     BUMPVIEW_ASSERT(frame.kind == FrameKind::Node, "parser::SceneBuilder::beginField(): no open node");
     Node& node = *frame.node;
-    const FieldSpec* spec = node.type().findField(name);
-    if (spec == nullptr) spec = findVrml97Alias(node.type(), name);
+    // An EXTERNPROTO bound to a built-in type accepts only the fields its interface declares.
+    const NodeType& accepted = frame.boundExtern != nullptr ? *frame.boundExtern->type : node.type();
+    const FieldSpec* spec = accepted.findField(name);
+    if (spec == nullptr) spec = findVrml97Alias(accepted, name);
     if (spec == nullptr) {
-        context_.sink.warning(loc, "field " + quote(name) + " does not exist in node " + quote(node.type().name()) +
-                                       didYouMean(name, node.type().fieldNames()));
+        const std::string owner = frame.boundExtern != nullptr ? "EXTERNPROTO " : "node ";
+        context_.sink.warning(loc, "field " + quote(name) + " does not exist in " + owner + quote(accepted.name()) +
+                                       didYouMean(name, accepted.fieldNames()));
         return nullptr;
+    }
+    if (frame.boundExtern != nullptr) {
+        const FieldSpec* own = node.type().findField(spec->name);
+        if (own == nullptr || own->type != spec->type) {
+            context_.sink.warning(loc, "field " + quote(name) + " of EXTERNPROTO " + quote(accepted.name()) +
+                                           " does not match the built-in node; ignored");
+            return nullptr;
+        }
+        spec = own;
     }
     if (spec->type == FieldType::MFNode && !append) std::get<nodes::MFNode>(node.value(spec->index)).clear();
     frame.field = spec;
@@ -359,10 +370,28 @@ void SceneBuilder::resolveExternProto(ProtoDeclaration& proto, core::SourceLoc u
         context_.sink.warning(urlLoc, quote(url) + " does not declare PROTO " +
                                           quote(fragment.empty() ? proto.name : fragment));
     }
+    // No URL gave the PROTO: as browsers do for urn:web3d / urn:castle-engine extensions
+    // (KambiAppearance), a built-in node type of that name stands in (spec/extension.md 1.2).
     const NodeType* builtin = NodeRegistry::standard().find(proto.name);
-    if (builtin == nullptr || builtin->isAbstract())
+    if (builtin == nullptr || builtin->isAbstract()) {
         context_.sink.warning(proto.loc, "EXTERNPROTO " + quote(proto.name) +
                                              " could not be resolved from any of its URLs; its instances stay empty");
+        return;
+    }
+    proto.builtin = builtin;
+    context_.sink.warning(proto.loc, "EXTERNPROTO " + quote(proto.name) +
+                                         " could not be resolved from any of its URLs; using the built-in node " +
+                                         quote(proto.name));
+    for (const FieldSpec& field : proto.type->fields()) {
+        const FieldSpec* own = builtin->findField(field.name);
+        if (own != nullptr && own->type == field.type) continue;
+        context_.sink.warning(proto.loc, "EXTERNPROTO " + quote(proto.name) + " field " + quote(field.name) + " (" +
+                                             std::string(fieldTypeName(field.type)) +
+                                             ") does not match the built-in node, which has " +
+                                             (own == nullptr ? std::string("no such field")
+                                                             : std::string(fieldTypeName(own->type))) +
+                                             "; instances ignore it");
+    }
 }
 
 void SceneBuilder::expand(Node& instance) {

@@ -76,6 +76,8 @@ private:
         nodes::Node* node = nullptr;
         const nodes::FieldSpec* field = nullptr;
         nodes::ProtoDeclaration* proto = nullptr;
+        /// Node: the unresolved EXTERNPROTO whose built-in type it is (its interface limits the fields).
+        const nodes::ProtoDeclaration* boundExtern = nullptr;
         bool declaring = false;  ///< ProtoInterface: `pending` is open.
         nodes::FieldSpec pending;
         core::SourceLoc fieldLoc;

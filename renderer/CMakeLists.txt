@@ -77,6 +77,7 @@ add_library(bumpview_renderer
   mesh_cache.cpp
   texture_cache.cpp
   offscreen_target.cpp
+  offscreen_render.cpp
   renderer.cpp
   multitexture.cpp
 )

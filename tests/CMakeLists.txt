@@ -1,3 +1,7 @@
+# The shared corpus (read-only, never copied into the repository): beside the checkout by default;
+# a worktree elsewhere sets -DBUMPVIEW_CORPUS_DIR=/work/shared/corpus.
+set(BUMPVIEW_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "folder of the shared corpus (MANIFEST.tsv)")
+
 # One executable per module; each test file is listed in its module's folder.
 function(bumpview_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
@@ -5,7 +9,7 @@ function(bumpview_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main bumpview::warnings)
   target_compile_definitions(${name} PRIVATE
     BUMPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BUMPVIEW_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
+    BUMPVIEW_CORPUS_DIR="${BUMPVIEW_CORPUS_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -17,3 +21,4 @@ add_subdirectory(geometry)
 add_subdirectory(imaging)
 add_subdirectory(renderer)
 add_subdirectory(apps)
+add_subdirectory(conform)

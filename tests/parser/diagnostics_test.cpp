@@ -76,6 +76,22 @@ constexpr BadInput kClassic[] = {
     {"network EXTERNPROTO", "#X3D V3.2 utf8\nEXTERNPROTO Foo [ ] [ \"http://example.com/p.x3dv#Foo\" ]",
      "<in>:2:21: warning: network URLs are not supported: 'http://example.com/p.x3dv#Foo'\n"
      "<in>:2:1: warning: EXTERNPROTO 'Foo' could not be resolved from any of its URLs; its instances stay empty"},
+    {"unresolved EXTERNPROTO of a built-in type",
+     "#VRML V2.0 utf8\nEXTERNPROTO KambiAppearance [ exposedField SFNode normalMap ] [ \"urn:x:KambiAppearance\" ]\n"
+     "Shape { appearance KambiAppearance { normalMap ImageTexture { } heightMapScale 0.1 } }",
+     "<in>:2:1: warning: EXTERNPROTO 'KambiAppearance' could not be resolved from any of its URLs; using the "
+     "built-in node 'KambiAppearance'\n"
+     "<in>:3:65: warning: field 'heightMapScale' does not exist in EXTERNPROTO 'KambiAppearance'"},
+    {"unresolved EXTERNPROTO whose interface the built-in type lacks",
+     "#VRML V2.0 utf8\nEXTERNPROTO Sphere [ exposedField SFVec3f radius field SFBool round ] [ \"urn:x:Sphere\" ]\n"
+     "Sphere { radius 1 2 3 }",
+     "<in>:2:1: warning: EXTERNPROTO 'Sphere' could not be resolved from any of its URLs; using the built-in node "
+     "'Sphere'\n"
+     "<in>:2:1: warning: EXTERNPROTO 'Sphere' field 'radius' (SFVec3f) does not match the built-in node, which has "
+     "SFFloat; instances ignore it\n"
+     "<in>:2:1: warning: EXTERNPROTO 'Sphere' field 'round' (SFBool) does not match the built-in node, which has no "
+     "such field; instances ignore it\n"
+     "<in>:3:10: warning: field 'radius' of EXTERNPROTO 'Sphere' does not match the built-in node; ignored"},
 };
 
 constexpr BadInput kXml[] = {
@@ -129,6 +145,22 @@ TEST(ClassicParser, WrongNodeTypeIsDropped) {
     const nodes::Node& shape = *loaded->scene->roots()[0];
     EXPECT_EQ(shape.get<nodes::SFNode>("appearance"), nullptr);
     ASSERT_NE(shape.get<nodes::SFNode>("geometry"), nullptr);
+}
+
+TEST(ClassicParser, UnresolvedExternProtoBindsToTheBuiltInType) {
+    const auto loaded = loadText(
+        "#VRML V2.0 utf8\nEXTERNPROTO KambiAppearance [ exposedField SFNode normalMap exposedField SFFloat "
+        "heightMapScale ] [ \"http://example.com/fallback.wrl#KambiAppearance\" ]\n"
+        "Shape { appearance KambiAppearance { normalMap ImageTexture { } heightMapScale 0.05 } }");
+    const nodes::Node& shape = *loaded->scene->roots()[0];
+    const nodes::Node* appearance = shape.get<nodes::SFNode>("appearance");
+    ASSERT_NE(appearance, nullptr);
+    EXPECT_EQ(appearance->type().name(), "KambiAppearance");
+    EXPECT_EQ(appearance->proto(), nullptr);
+    ASSERT_NE(appearance->get<nodes::SFNode>("normalMap"), nullptr);
+    EXPECT_EQ(appearance->get<nodes::SFNode>("normalMap")->type().name(), "ImageTexture");
+    EXPECT_EQ(appearance->get<float>("heightMapScale"), 0.05f);
+    EXPECT_EQ(loaded->diagnostics.errorCount(), 0u);
 }
 
 TEST(ClassicParser, StopsAfterMaxErrors) {

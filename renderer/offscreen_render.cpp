@@ -1,0 +1,62 @@
+#include "renderer/offscreen_render.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/assert.h"
+#include "core/diagnostics.h"
+#include "renderer/gl_loader.h"
+#include "renderer/offscreen_target.h"
+
+namespace bumpview::renderer {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+double OffscreenRender::medianFrameMilliseconds() const {
+    BUMPVIEW_ASSERT(!frameMilliseconds.empty(), "renderer::OffscreenRender::medianFrameMilliseconds(): no frames");
+    std::vector<double> sorted = frameMilliseconds;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted[sorted.size() / 2];
+}
+
+OffscreenRender renderWorldOffscreen(const scene::WorldView& world, const core::SourceManager& sources,
+                                     const Camera& camera, const RendererOptions& options, int frames,
+                                     core::DiagnosticSink& sink) {
+    BUMPVIEW_ASSERT(frames >= 1, "renderer::renderWorldOffscreen(): expected at least one frame");
+    BUMPVIEW_ASSERT(camera.width > 0 && camera.height > 0, "renderer::renderWorldOffscreen(): empty camera size");
+    OffscreenRender result;
+    {
+        // The renderer and the target hold GL objects: both go before the errors are collected.
+        Renderer renderer(sink, options);
+        const auto prepareStart = Clock::now();
+        renderer.setWorld(world, sources);
+        result.prepareMilliseconds = millisecondsSince(prepareStart);
+        OffscreenTarget target(camera.width, camera.height);
+        for (int frame = 0; frame < frames; ++frame) {
+            target.bind();
+            const auto frameStart = Clock::now();
+            renderer.drawFrame(camera);
+            finishGl();
+            result.frameMilliseconds.push_back(millisecondsSince(frameStart));
+            if (frame > 0)
+                result.maxBufferUploadsAfterFirstFrame =
+                    std::max(result.maxBufferUploadsAfterFirstFrame, renderer.statistics().bufferUploadsLastFrame);
+        }
+        result.rgba = target.readRgba8();
+        result.statistics = renderer.statistics();
+        result.methodUsed = renderer.method();
+    }
+    const std::string glErrors = takeGlErrors();
+    if (!glErrors.empty()) sink.error({}, "OpenGL reported errors while rendering: " + glErrors);
+    return result;
+}
+
+}  // namespace bumpview::renderer
