@@ -137,6 +137,11 @@ Expectations Expectations::load(const std::filesystem::path& path, core::SourceM
             entry.outcome == Expectation::Outcome::Differs || entry.minSsim || entry.maxShare || !entry.referenceWorld.empty();
         if (needsReason && (entry.reason.empty() || entry.reason == "-"))
             bad(cells[6], "expected a reason for this entry, found none");
+        for (const Expectation& earlier : result.entries_)
+            if (ok && earlier.world == entry.world && earlier.method == entry.method) {
+                bad(cells[0], "a second row for '" + entry.world + "' and method '" + entry.method + "'");
+                sink.note(earlier.loc, "the first row is here");
+            }
         if (ok) result.entries_.push_back(std::move(entry));
     }
     return result;

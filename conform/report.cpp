@@ -171,6 +171,7 @@ bool writeHtmlReport(const RunSummary& summary, const std::filesystem::path& out
                 << "<br>RMSE " << fixed(r.metrics->rmse, 4) << "<br>";
         out << r.width << "x" << r.height;
         if (!r.reference.empty()) out << "<br>reference: " << escape(r.referenceKind);
+        if (r.backgroundFromReference) out << "<br>background: the reference's";
         out << "</td><td>load " << fixed(r.loadMilliseconds, 1) << " ms<br>prepare " << fixed(r.prepareMilliseconds, 1)
             << " ms<br>frame " << fixed(r.frameMilliseconds, 2) << " ms</td><td>";
         out << r.errorCount << " errors, " << r.warningCount << " warnings";

@@ -1,6 +1,7 @@
 #include "conform/runner.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -61,6 +62,30 @@ std::optional<fs::path> referenceOf(const fs::path& worldPath, const std::string
             if (isFile(candidate)) return candidate;
         }
     return std::nullopt;
+}
+
+/// The reference's background colour: per channel, the median of its border pixels (spec/conformance.md,
+/// "Background"). A grey reference (one channel) gives the same value for R, G and B.
+std::array<float, 3> borderColour(const imaging::Image& image) {
+    std::array<std::vector<float>, 3> values;
+    const auto add = [&](int x, int y) {
+        for (int c = 0; c < 3; ++c) values[c].push_back(image.at(x, y, std::min(c, image.channels() - 1)));
+    };
+    for (int x = 0; x < image.width(); ++x) {
+        add(x, 0);
+        add(x, image.height() - 1);
+    }
+    for (int y = 1; y + 1 < image.height(); ++y) {
+        add(0, y);
+        add(image.width() - 1, y);
+    }
+    std::array<float, 3> colour{};
+    for (int c = 0; c < 3; ++c) {
+        std::vector<float>& v = values[c];
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+        colour[c] = v[v.size() / 2];
+    }
+    return colour;
 }
 
 std::string fixed(double value, int decimals) {
@@ -147,15 +172,21 @@ void runOne(WorldResult& result, const RunOptions& options, Gl& gl, std::size_t 
         world, sources, camera, rendererOptions, std::max(1, options.frames), diagnostics);
     result.prepareMilliseconds = offscreen.prepareMilliseconds;
     result.frameMilliseconds = offscreen.medianFrameMilliseconds();
-    const std::vector<std::uint8_t>& pixels = offscreen.rgba;
     collectDiagnostics(diagnostics, sources, result);
 
+    // Without a bound Background the colour behind the shapes is the browser's choice (view3dscene's
+    // differs from bumpview's black): against a screenshot, uncovered pixels take the screenshot's.
+    result.backgroundFromReference = reference && !world.background && result.referenceKind.ends_with("screenshot");
+    const std::array<float, 3> background = result.backgroundFromReference ? borderColour(*reference)
+                                                                           : std::array<float, 3>{};
     imaging::Image render(result.width, result.height, 3);
     for (int y = 0; y < result.height; ++y)
-        for (int x = 0; x < result.width; ++x)
+        for (int x = 0; x < result.width; ++x) {
+            const std::size_t pixel = static_cast<std::size_t>(y) * result.width + x;
+            const bool repaint = result.backgroundFromReference && !offscreen.covered[pixel];
             for (int c = 0; c < 3; ++c)
-                render.at(x, y, c) =
-                    static_cast<float>(pixels[(static_cast<std::size_t>(y) * result.width + x) * 4 + c]) / 255.0f;
+                render.at(x, y, c) = repaint ? background[c] : static_cast<float>(offscreen.rgba[pixel * 4 + c]) / 255.0f;
+        }
 
     result.thresholds = thresholdsFor(options.thresholds, expectation);
     std::optional<imaging::CompareResult> comparison;

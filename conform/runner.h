@@ -70,6 +70,9 @@ struct WorldResult {
     int height = 0;
     std::optional<Metrics> metrics;
     Thresholds thresholds;
+    /// The world binds no Background and the reference is a screenshot: the pixels no shape covers
+    /// were given the screenshot's border colour before comparing (spec/conformance.md, "Comparison").
+    bool backgroundFromReference = false;
 
     std::vector<std::string> diagnostics;  ///< Formatted "file:line:col: severity: message".
     std::size_t errorCount = 0;

@@ -74,8 +74,9 @@ TEST(Conformance, CorpusWorldsPassUnlessListedAsDiffering) {
     const Expectations expectations = checkedInExpectations();
     RunOptions options;
     options.referenceDir = kSource / "tests/conform";
-    options.width = 200;
-    options.height = 150;
+    // 16:9 like the corpus screenshots, so no crop changes the framing.
+    options.width = 320;
+    options.height = 180;
     options.frames = 1;
     options.expectations = &expectations;
     core::DiagnosticList diagnostics;

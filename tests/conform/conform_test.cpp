@@ -123,6 +123,21 @@ TEST(Expectations, ReportsBadRowsWithLocation) {
     }
 }
 
+TEST(Expectations, ReportsASecondRowForTheSameWorldAndMethod) {
+    const fs::path path = writeTemporary("twice.tsv",
+                                         "a.wrl\t*\tpass\t-\t0.5\t-\tloose\n"
+                                         "b.wrl\t*\tpass\t-\t0.5\t-\tloose\n"
+                                         "a.wrl\t*\tdiffers\t-\t-\t-\tknown\n");
+    core::SourceManager sources;
+    core::DiagnosticList diagnostics;
+    const Expectations expectations = Expectations::load(path, sources, diagnostics);
+    EXPECT_EQ(expectations.entries().size(), 2u);
+    ASSERT_EQ(diagnostics.all().size(), 2u);
+    EXPECT_EQ(core::formatDiagnostic(diagnostics.all()[0], sources),
+              path.string() + ":3:1: error: a second row for 'a.wrl' and method '*'");
+    EXPECT_EQ(core::formatDiagnostic(diagnostics.all()[1], sources), path.string() + ":1:1: note: the first row is here");
+}
+
 TEST(Expectations, LongestSuffixThenExactMethodWins) {
     const fs::path path = writeTemporary("good.tsv",
                                          "world\tmethod\texpect\treference_world\tssim_min\tshare_max\treason\n"
