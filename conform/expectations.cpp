@@ -69,8 +69,10 @@ Expectations Expectations::load(const std::filesystem::path& path, core::SourceM
         if (lineEnd == std::string_view::npos) lineEnd = text.size();
         std::string_view line = text.substr(lineStart, lineEnd - lineStart);
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        const auto at = [&](std::size_t offsetInLine) {
-            return core::SourceLoc{fileId, static_cast<std::uint32_t>(lineStart + offsetInLine)};
+        // The row's own start: lineStart moves on to the next row below, before any cell is checked.
+        const std::size_t rowStart = lineStart;
+        const auto at = [fileId, rowStart](std::size_t offsetInLine) {
+            return core::SourceLoc{fileId, static_cast<std::uint32_t>(rowStart + offsetInLine)};
         };
         lineStart = lineEnd + 1;
         if (line.empty() || line.front() == '#') continue;
@@ -135,6 +137,11 @@ Expectations Expectations::load(const std::filesystem::path& path, core::SourceM
             entry.outcome == Expectation::Outcome::Differs || entry.minSsim || entry.maxShare || !entry.referenceWorld.empty();
         if (needsReason && (entry.reason.empty() || entry.reason == "-"))
             bad(cells[6], "expected a reason for this entry, found none");
+        for (const Expectation& earlier : result.entries_)
+            if (ok && earlier.world == entry.world && earlier.method == entry.method) {
+                bad(cells[0], "a second row for '" + entry.world + "' and method '" + entry.method + "'");
+                sink.note(earlier.loc, "the first row is here");
+            }
         if (ok) result.entries_.push_back(std::move(entry));
     }
     return result;

@@ -1,6 +1,7 @@
 #include "conform/runner.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -14,8 +15,7 @@
 #include "platform/osmesa_context.h"
 #include "renderer/camera.h"
 #include "renderer/gl_loader.h"
-#include "renderer/offscreen_target.h"
-#include "renderer/renderer.h"
+#include "renderer/offscreen_render.h"
 #include "renderer/technique.h"
 #include "scene/world_view.h"
 
@@ -62,6 +62,30 @@ std::optional<fs::path> referenceOf(const fs::path& worldPath, const std::string
             if (isFile(candidate)) return candidate;
         }
     return std::nullopt;
+}
+
+/// The reference's background colour: per channel, the median of its border pixels (spec/conformance.md,
+/// "Background"). A grey reference (one channel) gives the same value for R, G and B.
+std::array<float, 3> borderColour(const imaging::Image& image) {
+    std::array<std::vector<float>, 3> values;
+    const auto add = [&](int x, int y) {
+        for (int c = 0; c < 3; ++c) values[c].push_back(image.at(x, y, std::min(c, image.channels() - 1)));
+    };
+    for (int x = 0; x < image.width(); ++x) {
+        add(x, 0);
+        add(x, image.height() - 1);
+    }
+    for (int y = 1; y + 1 < image.height(); ++y) {
+        add(0, y);
+        add(image.width() - 1, y);
+    }
+    std::array<float, 3> colour{};
+    for (int c = 0; c < 3; ++c) {
+        std::vector<float>& v = values[c];
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+        colour[c] = v[v.size() / 2];
+    }
+    return colour;
 }
 
 std::string fixed(double value, int decimals) {
@@ -141,39 +165,28 @@ void runOne(WorldResult& result, const RunOptions& options, Gl& gl, std::size_t 
         return;
     }
 
-    std::vector<std::uint8_t> pixels;
-    {
-        renderer::RendererOptions rendererOptions;
-        rendererOptions.method = result.method;
-        renderer::Renderer renderer(diagnostics, rendererOptions);
-        const auto prepareStart = Clock::now();
-        renderer.setWorld(world, sources);
-        result.prepareMilliseconds = millisecondsSince(prepareStart);
-        renderer::OffscreenTarget target(result.width, result.height);
-        const renderer::Camera camera =
-            renderer::initialCamera(world, world.boundViewpoint, result.width, result.height);
-        std::vector<double> frameTimes;
-        for (int frame = 0; frame < std::max(1, options.frames); ++frame) {
-            target.bind();
-            const auto frameStart = Clock::now();
-            renderer.drawFrame(camera);
-            renderer::finishGl();
-            frameTimes.push_back(millisecondsSince(frameStart));
-        }
-        std::sort(frameTimes.begin(), frameTimes.end());
-        result.frameMilliseconds = frameTimes[frameTimes.size() / 2];
-        pixels = target.readRgba8();
-    }
-    const std::string glErrors = renderer::takeGlErrors();
-    if (!glErrors.empty()) diagnostics.error({}, "OpenGL reported errors while rendering: " + glErrors);
+    renderer::RendererOptions rendererOptions;
+    rendererOptions.method = result.method;
+    const renderer::Camera camera = renderer::initialCamera(world, world.boundViewpoint, result.width, result.height);
+    const renderer::OffscreenRender offscreen = renderer::renderWorldOffscreen(
+        world, sources, camera, rendererOptions, std::max(1, options.frames), diagnostics);
+    result.prepareMilliseconds = offscreen.prepareMilliseconds;
+    result.frameMilliseconds = offscreen.medianFrameMilliseconds();
     collectDiagnostics(diagnostics, sources, result);
 
+    // Without a bound Background the colour behind the shapes is the browser's choice (view3dscene's
+    // differs from bumpview's black): against a screenshot, uncovered pixels take the screenshot's.
+    result.backgroundFromReference = reference && !world.background && result.referenceKind.ends_with("screenshot");
+    const std::array<float, 3> background = result.backgroundFromReference ? borderColour(*reference)
+                                                                           : std::array<float, 3>{};
     imaging::Image render(result.width, result.height, 3);
     for (int y = 0; y < result.height; ++y)
-        for (int x = 0; x < result.width; ++x)
+        for (int x = 0; x < result.width; ++x) {
+            const std::size_t pixel = static_cast<std::size_t>(y) * result.width + x;
+            const bool repaint = result.backgroundFromReference && !offscreen.covered[pixel];
             for (int c = 0; c < 3; ++c)
-                render.at(x, y, c) =
-                    static_cast<float>(pixels[(static_cast<std::size_t>(y) * result.width + x) * 4 + c]) / 255.0f;
+                render.at(x, y, c) = repaint ? background[c] : static_cast<float>(offscreen.rgba[pixel * 4 + c]) / 255.0f;
+        }
 
     result.thresholds = thresholdsFor(options.thresholds, expectation);
     std::optional<imaging::CompareResult> comparison;
