@@ -1,6 +1,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,9 @@
 #include "core/diagnostics.h"
 #include "parser/load.h"
 #include "parser/writer.h"
+#include "renderer/bake.h"
+#include "renderer/shader_key.h"
+#include "renderer/technique.h"
 
 namespace bumpview {
 
@@ -16,6 +20,8 @@ void addConvertCommand(CLI::App& app) {
     struct Options {
         std::string input;
         std::string output;
+        bool bake = false;
+        std::string method = "none";
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
@@ -23,6 +29,19 @@ void addConvertCommand(CLI::App& app) {
     command->add_option("IN", options->input, "VRML 2.0 / X3D classic / X3D XML file, possibly gzipped")->required();
     command->add_option("-o,--output", options->output, "output file: .wrl, .x3dv, .x3d, optionally .gz (or .x3dz, .x3dvz)")
         ->required();
+    command->add_flag("--bake", options->bake,
+                      "replace every drawn geometry by the IndexedTriangleSet (lines: IndexedLineSet, points: PointSet) "
+                      "with the normals, texture coordinates, tangents and colours the renderer builds for it; "
+                      "needs an X3D output (.x3dv, .x3d)");
+    std::string methods;
+    for (renderer::BumpMethod m : renderer::allBumpMethods()) {
+        if (!methods.empty()) methods += ", ";
+        methods += renderer::bumpMethodName(m);
+    }
+    command->add_option("--method", options->method,
+                        "with --bake: the technique whose requirements are baked (tangents only for shapes whose "
+                        "normal map it uses): " + methods)
+        ->capture_default_str();
     command->callback([options] {
         nodes::Encoding encoding = nodes::Encoding::X3dClassic;
         bool gzip = false;
@@ -31,11 +50,25 @@ void addConvertCommand(CLI::App& app) {
                       << "'; expected .wrl, .x3dv or .x3d, optionally followed by .gz\n";
             throw CLI::RuntimeError(2);
         }
+        const std::optional<renderer::BumpMethod> method = renderer::bumpMethodFromName(options->method);
+        if (!method) throw CLI::ValidationError("--method", "unknown method '" + options->method + "'");
+        if (!renderer::isImplemented(*method))
+            throw CLI::ValidationError("--method", "method '" + options->method + "' is not implemented yet");
+        if (options->bake && encoding == nodes::Encoding::Vrml2) {
+            std::cerr << "bumpview convert: --bake writes X3D nodes (IndexedTriangleSet, Tangent); '" << options->output
+                      << "' asks for VRML 2.0, use .x3dv or .x3d\n";
+            throw CLI::RuntimeError(2);
+        }
         core::SourceManager sources;
         core::DiagnosticList diagnostics;
         parser::LoadOptions load;
         load.loadInlines = false;  // Inline nodes are written as they are, not their contents
         const auto scene = parser::loadFile(options->input, sources, diagnostics, load);
+        if (options->bake && !diagnostics.hasErrors()) {
+            renderer::BakeOptions bake;
+            bake.method = *method;
+            renderer::bakeGeometryInto(*scene, bake, diagnostics);
+        }
         for (const core::Diagnostic& d : diagnostics.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
         if (diagnostics.hasErrors()) {
             std::cerr << "bumpview convert: '" << options->input << "' has errors; nothing written\n";

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,15 +54,16 @@ struct BuildContext {
 /// Coordinate or CoordinateDouble points; `valid[i]` is false for a non-finite
 /// point (reported once).
 struct Points {
-    std::vector<glm::vec3> values;
+    std::span<const glm::vec3> values;  ///< The Coordinate node's own array, or `storage`.
+    std::vector<glm::vec3> storage;     ///< CoordinateDouble points converted to float.
     std::vector<bool> valid;
 };
 Points readPoints(const BuildContext& context, const nodes::Node* coord);
 
-/// Normal.vector, or empty.
-std::vector<glm::vec3> readNormals(const nodes::Node* normal);
-/// Tangent.vector, or empty.
-std::vector<glm::vec4> readTangents(const nodes::Node* tangent);
+/// Normal.vector (a view of the node's array), or empty.
+std::span<const glm::vec3> readNormals(const nodes::Node* normal);
+/// Tangent.vector (a view of the node's array), or empty.
+std::span<const glm::vec4> readTangents(const nodes::Node* tangent);
 /// Color (alpha 1) or ColorRGBA values, or empty.
 std::vector<glm::vec4> readColors(const nodes::Node* color);
 
@@ -72,13 +74,18 @@ std::vector<glm::vec4> readColors(const nodes::Node* color);
 /// is indexed by point; called only then) with a warning. Empty when `texCoord` is
 /// null or has no sets.
 std::vector<TexCoordSet> readTexCoordSets(const BuildContext& context, const nodes::Node* texCoord,
-                                          const std::vector<glm::vec3>& points, bool explicitByPoint,
+                                          std::span<const glm::vec3> points, bool explicitByPoint,
                                           const std::function<std::vector<glm::vec2>()>& fallback);
+
+/// True when a set of `texCoord` (a texture-coordinate node's effective node, or null) is
+/// made from the vertex normals (TextureCoordinateGenerator "SPHERE-LOCAL"), so normals
+/// must be computed even when not asked for.
+bool generatesFromNormals(const nodes::Node* texCoord);
 
 /// The default texture mapping of IndexedFaceSet and the composed sets
 /// (ISO/IEC 19775-1 §13.3.6): S along the longest bounding-box side, T along the
 /// second longest, both scaled by the longest. Only finite points count.
-std::vector<glm::vec2> boundingBoxTexCoords(const std::vector<glm::vec3>& points);
+std::vector<glm::vec2> boundingBoxTexCoords(std::span<const glm::vec3> points);
 
 /// Front ends, one per node family.
 MeshData buildBox(const BuildContext& context);

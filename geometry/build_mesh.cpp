@@ -86,6 +86,7 @@ MeshData buildMesh(const nodes::Node& geometry, const Requirements& requirements
     context.normals = requirements.normals || requirements.tangents;
     context.texCoordSets = requirements.texCoordSets;
     if (requirements.tangents) context.texCoordSets = std::max<std::size_t>(context.texCoordSets, requirements.tangentSet + 1u);
+    if (context.texCoordSets > 0 && detail::generatesFromNormals(context.child("texCoord"))) context.normals = true;
     MeshData mesh = build(context);
 
     const bool triangles = mesh.primitive == Primitive::Triangles;

@@ -14,7 +14,7 @@ namespace {
 /// Checks faces' point indices and remembers the first problem of each kind.
 class FaceChecker {
 public:
-    FaceChecker(const BuildContext& context, const std::vector<glm::vec3>& points, const std::vector<bool>& valid,
+    FaceChecker(const BuildContext& context, std::span<const glm::vec3> points, const std::vector<bool>& valid,
                 std::string indexField)
         : context_{context}, points_{points}, valid_{valid}, indexField_{std::move(indexField)} {}
 
@@ -59,7 +59,7 @@ public:
 
 private:
     const BuildContext& context_;
-    const std::vector<glm::vec3>& points_;
+    std::span<const glm::vec3> points_;
     const std::vector<bool>& valid_;
     std::string indexField_;
     std::size_t tooFew_ = 0, tooFewExample_ = 0;
@@ -105,7 +105,8 @@ Attributes readAttributesInto(const BuildContext& context, PolygonSoup& soup, Po
             readTexCoordSets(context, context.child("texCoord"), points.values, explicitTexCoordsByPoint, fallback);
         if (soup.texCoordSets.empty()) soup.texCoordSets.push_back({fallback(), true});
     }
-    soup.points = std::move(points.values);
+    soup.points = points.values;
+    soup.pointStorage = std::move(points.storage);  // keeps the buffer `values` may view
     soup.ccw = context.field<nodes::SFBool>("ccw", true);
     soup.solid = context.field<nodes::SFBool>("solid", true);
     return a;

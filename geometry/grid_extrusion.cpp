@@ -49,7 +49,7 @@ MeshData buildElevationGrid(const BuildContext& context) {
         context.warning("'height' has " + std::to_string(height.size()) + " values, expected xDimension * zDimension = " +
                         std::to_string(nx * nz) + "; the missing heights are 0");
     PolygonSoup soup;
-    soup.points.resize(nx * nz);
+    soup.pointStorage.resize(nx * nz);
     std::size_t nonFinite = 0;
     for (std::size_t j = 0; j < nz; ++j) {
         for (std::size_t i = 0; i < nx; ++i) {
@@ -58,9 +58,10 @@ MeshData buildElevationGrid(const BuildContext& context) {
                 ++nonFinite;
                 h = 0.0f;
             }
-            soup.points[i + j * nx] = {xSpacing * float(i), h, zSpacing * float(j)};
+            soup.pointStorage[i + j * nx] = {xSpacing * float(i), h, zSpacing * float(j)};
         }
     }
+    soup.points = soup.pointStorage;
     if (nonFinite > 0)
         context.warning(std::to_string(nonFinite) + " 'height' values are not finite; 0 is used instead");
     if (!std::isfinite(xSpacing) || !std::isfinite(zSpacing)) {
@@ -208,7 +209,7 @@ MeshData buildExtrusion(const BuildContext& context) {
 
     const Frames frames = spineFrames(spine, closedSpine);
     PolygonSoup soup;
-    soup.points.resize(ns * nc);
+    soup.pointStorage.resize(ns * nc);
     for (std::size_t i = 0; i < ns; ++i) {
         const nodes::Rotation& o = orientation[i];
         const glm::vec3 axis = normalizeOr(o.axis, glm::vec3{0.0f});
@@ -217,9 +218,10 @@ MeshData buildExtrusion(const BuildContext& context) {
         const glm::mat3 plane{frames.x[i], frames.y[i], frames.z[i]};
         for (std::size_t j = 0; j < nc; ++j) {
             const glm::vec3 local{crossSection[j].x * scale[i].x, 0.0f, crossSection[j].y * scale[i].y};
-            soup.points[i * nc + j] = spine[i] + plane * (rotate * local);
+            soup.pointStorage[i * nc + j] = spine[i] + plane * (rotate * local);
         }
     }
+    soup.points = soup.pointStorage;
     // A closed spine or cross-section shares its seam points, so smoothing crosses the seam.
     auto point = [&](std::size_t i, std::size_t j) {
         if (closedSpine && i == ns - 1) i = 0;

@@ -20,8 +20,9 @@ Points readPoints(const BuildContext& context, const nodes::Node* coord) {
     if (const nodes::MFVec3f* point = coord->find<nodes::MFVec3f>("point")) {
         result.values = *point;
     } else if (const nodes::MFVec3d* precise = coord->find<nodes::MFVec3d>("point")) {
-        result.values.reserve(precise->size());
-        for (const glm::dvec3& p : *precise) result.values.emplace_back(p);
+        result.storage.reserve(precise->size());
+        for (const glm::dvec3& p : *precise) result.storage.emplace_back(p);
+        result.values = result.storage;
     }
     result.valid.resize(result.values.size());
     std::size_t bad = 0, first = 0;
@@ -36,16 +37,16 @@ Points readPoints(const BuildContext& context, const nodes::Node* coord) {
     return result;
 }
 
-std::vector<glm::vec3> readNormals(const nodes::Node* normal) {
+std::span<const glm::vec3> readNormals(const nodes::Node* normal) {
     if (normal == nullptr) return {};
     const nodes::MFVec3f* vectors = normal->find<nodes::MFVec3f>("vector");
-    return vectors != nullptr ? *vectors : std::vector<glm::vec3>{};
+    return vectors != nullptr ? std::span<const glm::vec3>{*vectors} : std::span<const glm::vec3>{};
 }
 
-std::vector<glm::vec4> readTangents(const nodes::Node* tangent) {
+std::span<const glm::vec4> readTangents(const nodes::Node* tangent) {
     if (tangent == nullptr) return {};
     const nodes::MFVec4f* vectors = tangent->find<nodes::MFVec4f>("vector");
-    return vectors != nullptr ? *vectors : std::vector<glm::vec4>{};
+    return vectors != nullptr ? std::span<const glm::vec4>{*vectors} : std::span<const glm::vec4>{};
 }
 
 std::vector<glm::vec4> readColors(const nodes::Node* color) {
@@ -61,7 +62,7 @@ std::vector<glm::vec4> readColors(const nodes::Node* color) {
     return result;
 }
 
-std::vector<glm::vec2> boundingBoxTexCoords(const std::vector<glm::vec3>& points) {
+std::vector<glm::vec2> boundingBoxTexCoords(std::span<const glm::vec3> points) {
     glm::vec3 low{std::numeric_limits<float>::max()}, high{std::numeric_limits<float>::lowest()};
     for (const glm::vec3& p : points) {
         if (!isFinite(p)) continue;
@@ -86,7 +87,19 @@ std::vector<glm::vec2> boundingBoxTexCoords(const std::vector<glm::vec3>& points
 
 namespace {
 
-void addSingleSet(const BuildContext& context, const nodes::Node& texCoord, const std::vector<glm::vec3>& points,
+/// Why a TextureCoordinateGenerator mode is not generated (spec/geometry.md).
+std::string generatorModeProblem(const std::string& mode) {
+    static constexpr std::string_view kViewDependent[] = {"SPHERE", "CAMERASPACENORMAL", "CAMERASPACEPOSITION",
+                                                          "CAMERASPACEREFLECTIONVECTOR", "COORD-EYE", "SPHERE-REFLECT"};
+    static constexpr std::string_view kUnsupported[] = {"NOISE", "NOISE-EYE", "SPHERE-REFLECT-LOCAL"};
+    for (std::string_view m : kViewDependent)
+        if (mode == m) return "depends on the viewer and is not supported";
+    for (std::string_view m : kUnsupported)
+        if (mode == m) return "is not supported";
+    return "is not a generator mode (ISO/IEC 19775-1 Table 18.6)";
+}
+
+void addSingleSet(const BuildContext& context, const nodes::Node& texCoord, std::span<const glm::vec3> points,
                   bool explicitByPoint, const std::function<std::vector<glm::vec2>()>& fallback,
                   std::vector<TexCoordSet>& out) {
     const std::string& type = texCoord.type().name();
@@ -96,16 +109,21 @@ void addSingleSet(const BuildContext& context, const nodes::Node& texCoord, cons
         return;
     }
     if (type == "TextureCoordinateGenerator") {
-        const nodes::SFString* mode = texCoord.find<nodes::SFString>("mode");
-        if (mode != nullptr && *mode == "COORD") {
+        const nodes::SFString* found = texCoord.find<nodes::SFString>("mode");
+        const std::string mode = found != nullptr ? *found : std::string{};
+        if (mode == "COORD") {
             TexCoordSet set;
             set.values.reserve(points.size());
             for (const glm::vec3& p : points) set.values.emplace_back(p.x, p.y);
             out.push_back(std::move(set));
             return;
         }
-        context.warning("'TextureCoordinateGenerator' mode '" + (mode != nullptr ? *mode : std::string{}) +
-                        "' is not generated on the CPU (only 'COORD' is); the default texture mapping is used");
+        if (mode == "SPHERE-LOCAL") {
+            out.push_back({std::vector<glm::vec2>(points.size(), glm::vec2{0.0f}), true, true});
+            return;
+        }
+        context.sink.warning(texCoord.loc(), "'TextureCoordinateGenerator' mode '" + mode + "' " +
+                                                 generatorModeProblem(mode) + "; the default texture mapping is used");
         out.push_back({fallback(), true});
         return;
     }
@@ -115,8 +133,24 @@ void addSingleSet(const BuildContext& context, const nodes::Node& texCoord, cons
 
 }  // namespace
 
+bool generatesFromNormals(const nodes::Node* texCoord) {
+    if (texCoord == nullptr) return false;
+    const auto sphereLocal = [](const nodes::Node* node) {
+        const nodes::SFString* mode = node != nullptr && node->type().name() == "TextureCoordinateGenerator"
+                                          ? node->find<nodes::SFString>("mode")
+                                          : nullptr;
+        return mode != nullptr && *mode == "SPHERE-LOCAL";
+    };
+    if (texCoord->type().name() != "MultiTextureCoordinate") return sphereLocal(texCoord);
+    const nodes::MFNode* children = texCoord->find<nodes::MFNode>("texCoord");
+    if (children == nullptr) return false;
+    return std::any_of(children->begin(), children->end(), [&](const nodes::Node* child) {
+        return child != nullptr && sphereLocal(child->effective());
+    });
+}
+
 std::vector<TexCoordSet> readTexCoordSets(const BuildContext& context, const nodes::Node* texCoord,
-                                          const std::vector<glm::vec3>& points, bool explicitByPoint,
+                                          std::span<const glm::vec3> points, bool explicitByPoint,
                                           const std::function<std::vector<glm::vec2>()>& fallback) {
     std::vector<TexCoordSet> sets;
     if (texCoord == nullptr) return sets;

@@ -24,8 +24,9 @@ struct Missing {
     void add() { ++count; }
 };
 
-template <class T>
-bool lookUp(const std::vector<T>& values, const std::vector<std::int32_t>& indices, std::size_t corner, T& out) {
+/// `values` is a std::vector or std::span of T.
+template <class Values, class T>
+bool lookUp(const Values& values, const std::vector<std::int32_t>& indices, std::size_t corner, T& out) {
     const std::int32_t i = indices[corner];
     if (i < 0 || static_cast<std::size_t>(i) >= values.size()) return false;
     out = values[static_cast<std::size_t>(i)];
@@ -94,8 +95,8 @@ bool indexedByPoint(const std::vector<std::int32_t>& indices, const PolygonSoup&
 }
 
 /// Corners whose point has no valid value in `values` (missing or not finite).
-template <class T>
-std::size_t cornersWithoutValue(const PolygonSoup& soup, std::size_t cornerCount, const std::vector<T>& values) {
+template <class Values>
+std::size_t cornersWithoutValue(const PolygonSoup& soup, std::size_t cornerCount, const Values& values) {
     std::size_t count = 0;
     for (std::size_t c = 0; c < cornerCount; ++c) {
         const std::uint32_t p = soup.cornerPoint[c];
@@ -234,6 +235,16 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
     return true;
 }
 
+/// Fills the sets generated from normals (SPHERE-LOCAL). Corners are merged on their
+/// normals already, so each vertex's value is that of all its corners.
+void generateFromNormalsInto(const PolygonSoup& soup, MeshData& mesh) {
+    for (std::size_t s = 0; s < mesh.texCoords.size(); ++s) {
+        if (!soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].fromNormals) continue;
+        for (std::size_t v = 0; v < mesh.texCoords[s].size(); ++v)
+            mesh.texCoords[s][v] = glm::vec2{0.5f} + 0.5f * glm::vec2{mesh.normals[v]};
+    }
+}
+
 }  // namespace
 
 MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::SourceLoc loc,
@@ -254,7 +265,10 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
                                 : soup.normalMode == NormalMode::Crease && soup.creaseAngle >= std::numbers::pi_v<float>
                                       ? NormalMode::Smooth
                                       : soup.normalMode;
-    if (assemblePerPointInto(soup, output, mode, faceCount, triangleCorners, loc, nodeName, sink, mesh)) return mesh;
+    if (assemblePerPointInto(soup, output, mode, faceCount, triangleCorners, loc, nodeName, sink, mesh)) {
+        if (output.normals) generateFromNormalsInto(soup, mesh);
+        return mesh;
+    }
 
     // Normals per corner.
     std::vector<glm::vec3> cornerNormals;
@@ -456,6 +470,7 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
     }
     mesh.indices.resize(triangleCorners.size());
     for (std::size_t i = 0; i < triangleCorners.size(); ++i) mesh.indices[i] = cornerVertex[triangleCorners[i]];
+    if (output.normals) generateFromNormalsInto(soup, mesh);
     return mesh;
 }
 

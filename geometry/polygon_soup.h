@@ -6,6 +6,7 @@
 // normals and merges equal corners into vertices.
 
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct TexCoordSet {
     std::vector<glm::vec2> values;
     /// True: indexed by the corner's point; false: by PolygonSoup::cornerTexCoord.
     bool byPoint = true;
+    /// TextureCoordinateGenerator "SPHERE-LOCAL": each vertex gets 0.5 + n.xy / 2 from its
+    /// unit normal n, set once normals are known (SoupOutput::normals must be on);
+    /// `values` only hold placeholders.
+    bool fromNormals = false;
 };
 
 /// How computed normals are made.
@@ -34,14 +39,17 @@ enum class NormalMode : std::uint8_t {
 };
 
 struct PolygonSoup {
-    std::vector<glm::vec3> points;  ///< Finite; front ends skip faces using bad points.
+    /// Finite; front ends skip faces using bad points. A view of the Coordinate node's
+    /// array (no copy) or of `pointStorage`, which front ends that compute points fill.
+    std::span<const glm::vec3> points;
+    std::vector<glm::vec3> pointStorage;
     std::vector<std::uint32_t> faceStart{0};
     std::vector<std::uint32_t> cornerPoint;
     /// Explicit attributes, per corner an index into the values or -1 (missing).
     /// An empty index list means the attribute is absent (normals: computed).
-    std::vector<glm::vec3> normals;
+    std::span<const glm::vec3> normals;  ///< The Normal node's array.
     std::vector<std::int32_t> cornerNormal;
-    std::vector<glm::vec4> tangents;
+    std::span<const glm::vec4> tangents;  ///< The Tangent node's array.
     std::vector<std::int32_t> cornerTangent;
     std::vector<glm::vec4> colors;
     std::vector<std::int32_t> cornerColor;

@@ -79,6 +79,8 @@ add_library(bumpview_renderer
   offscreen_target.cpp
   renderer.cpp
   multitexture.cpp
+  shape_plan.cpp
+  bake.cpp
 )
 add_library(bumpview::renderer ALIAS bumpview_renderer)
 target_include_directories(bumpview_renderer PUBLIC

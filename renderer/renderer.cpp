@@ -16,6 +16,7 @@
 #include "nodes/node.h"
 #include "renderer/multitexture.h"
 #include "renderer/program_cache.h"
+#include "renderer/shape_plan.h"
 #include "renderer/technique.h"
 
 namespace bumpview::renderer {
@@ -177,50 +178,13 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     DrawItem item;
     item.shape = &shape;
     const scene::MaterialInputs& material = shape.material;
-    const bool litMaterial =
-        material.kind == scene::MaterialKind::Material || material.kind == scene::MaterialKind::Physical;
-
-    // The colour texture: X3D 4 Material.diffuseTexture (baseTexture), else Appearance.texture
-    // (for a MultiTexture only its first stage: spec/rendering.md).
-    const nodes::Node* colorTexture = nullptr;
-    std::uint8_t colorSet = 0;
-    if (material.diffuseTexture.texture != nullptr) {
-        colorTexture = material.diffuseTexture.texture;
-        colorSet = material.diffuseTexture.texCoordSet;
-    } else if (!shape.textures.empty() && shape.textures.front().texture != nullptr &&
-               !shape.textures.front().fromMultiTexture) {
-        colorTexture = shape.textures.front().texture;
-        colorSet = shape.textures.front().texCoordSet;
-    } else if (material.kind == scene::MaterialKind::Unlit && material.emissiveTexture.texture != nullptr) {
-        colorTexture = material.emissiveTexture.texture;
-        colorSet = material.emissiveTexture.texCoordSet;
-    }
-    colorSet = std::min<std::uint8_t>(colorSet, kMaxTexCoordSets - 1);
-
-    geometry::Requirements requirements;
-    requirements.normals = litMaterial;
-    requirements.colors = true;
-    requirements.tangents = false;
-    requirements.texCoordSets = shape.requirements.texCoordSets;
-    if (colorTexture != nullptr) requirements.texCoordSets = std::max<std::uint8_t>(requirements.texCoordSets, colorSet + 1);
-    requirements.texCoordTransforms = shape.requirements.texCoordTransforms;
-
-    const bool bumped = litMaterial && shape.bump.source != scene::NormalMapSource::None &&
-                        shape.bump.normalMap != nullptr && technique != nullptr;
-    const bool multiTextured = material.diffuseTexture.texture == nullptr && hasMultiTexture(shape);
-    if (multiTextured)
-        multiTextureRequirementsInto(shape, bumped ? std::optional<std::uint8_t>(shape.bump.texCoordSet) : std::nullopt,
-                                     requirements);
-    if (bumped) requirements = technique->requirements(shape, requirements);
-    if (!bumped && shape.bump.source != scene::NormalMapSource::None) {
-        // The normal map is not used: its texture-coordinate set is not needed either.
-        std::uint8_t needed = colorTexture != nullptr ? colorSet + 1 : 0;
-        for (const scene::TextureStage& stage : shape.textures) needed = std::max<std::uint8_t>(needed, stage.texCoordSet + 1);
-        requirements.texCoordSets = std::min(requirements.texCoordSets, needed);
-    }
-    requirements.texCoordSets = std::min<std::uint8_t>(requirements.texCoordSets, kMaxTexCoordSets);
-    if (requirements.texCoordTransforms.size() > requirements.texCoordSets)
-        requirements.texCoordTransforms.resize(requirements.texCoordSets);
+    const ShapeGeometryPlan plan = planShapeGeometry(shape, technique.get());
+    const bool litMaterial = plan.lit;
+    const nodes::Node* colorTexture = plan.colorTexture;
+    const std::uint8_t colorSet = plan.colorSet;
+    const bool bumped = plan.bumped;
+    const bool multiTextured = plan.multiTextured;
+    const geometry::Requirements& requirements = plan.requirements;
 
     GpuMesh* mesh = meshes.find(shape.geometry, requirements);
     if (mesh == nullptr) {

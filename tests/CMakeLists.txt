@@ -1,11 +1,13 @@
 # One executable per module; each test file is listed in its module's folder.
+set(BUMPVIEW_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH
+    "The shared corpus of real worlds (read-only); set it when the checkout is not beside 'shared'")
 function(bumpview_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main bumpview::warnings)
   target_compile_definitions(${name} PRIVATE
     BUMPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BUMPVIEW_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
+    BUMPVIEW_CORPUS_DIR="${BUMPVIEW_CORPUS_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -1,11 +1,15 @@
 // Geometry-stage speed: triangulation + normals + tangents (buildMesh) on the
-// parser benchmark's grid world and on an irregular mesh, and tangent
+// parser benchmark's grid world and on an irregular mesh, each next to the time
+// the same world takes to parse (the target is geometry < parse / 4), and tangent
 // generation alone at three sizes to show linear scaling. Not part of ctest;
 // numbers and the command are in bench/RESULTS.md.
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
@@ -15,6 +19,8 @@
 #include "nodes/node.h"
 #include "nodes/node_type.h"
 #include "nodes/scene.h"
+#include "parser/load.h"
+#include "parser/writer.h"
 
 namespace bumpview::geometry {
 namespace {
@@ -77,7 +83,9 @@ nodes::Node& irregularMesh(nodes::Scene& scene, std::size_t triangles) {
     nodes::MFVec3f points;
     for (int j = 0; j < side; ++j)
         for (int i = 0; i < side; ++i)
-            points.emplace_back(i + 0.4 * (next() - 0.5), 0.3 * next(), j + 0.4 * (next() - 0.5));
+            // Five decimals, as bench/world_generator.cpp writes its worlds, so the parse comparison is fair.
+            points.emplace_back(std::round(1e5 * (i + 0.4 * (next() - 0.5))) * 1e-5, std::round(3e4 * next()) * 1e-5,
+                                std::round(1e5 * (j + 0.4 * (next() - 0.5))) * 1e-5);
     nodes::MFInt32 index;
     for (int j = 0; j + 1 < side; ++j) {
         for (int i = 0; i + 1 < side; ++i) {
@@ -153,7 +161,81 @@ void TangentsOnly(benchmark::State& state) {
 }
 BENCHMARK(TangentsOnly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
+/// A parsed world and its first Shape's geometry.
+struct ParsedWorld {
+    core::SourceManager sources;
+    core::DiagnosticList diagnostics;
+    std::unique_ptr<nodes::Scene> scene;
+    const nodes::Node* geometry = nullptr;
+};
+
+/// `text` parsed (or, when empty, the file at `path`).
+std::unique_ptr<ParsedWorld> parseWorld(const std::string& path, const std::string& text) {
+    auto world = std::make_unique<ParsedWorld>();
+    world->scene = text.empty() ? parser::loadFile(path, world->sources, world->diagnostics)
+                                : parser::loadString(text, path, world->sources, world->diagnostics);
+    for (const nodes::Node* root : world->scene->roots()) {
+        const nodes::SFNode* geometry = root != nullptr ? root->find<nodes::SFNode>("geometry") : nullptr;
+        if (geometry != nullptr && *geometry != nullptr) {
+            world->geometry = *geometry;
+            break;
+        }
+    }
+    return world;
+}
+
+/// Parse and geometry of one world, measured in the same process: Parse/<name> reads it,
+/// Geometry/<name> builds its mesh with normals, tangents and one UV set.
+void registerWorld(const std::string& name, const std::string& path, const std::string& text) {
+    benchmark::RegisterBenchmark(("Parse/" + name).c_str(), [path, text](benchmark::State& state) {
+        const std::size_t bytes = text.empty() ? std::size_t(std::filesystem::file_size(path)) : text.size();
+        for (auto _ : state) {
+            const auto world = parseWorld(path, text);
+            if (world->geometry == nullptr) state.SkipWithError("no Shape with geometry");
+        }
+        state.counters["MB/s"] = benchmark::Counter(double(bytes) * double(state.iterations()) / 1e6,
+                                                    benchmark::Counter::kIsRate);
+    })->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+    benchmark::RegisterBenchmark(("Geometry/" + name).c_str(), [path, text](benchmark::State& state) {
+        const auto world = parseWorld(path, text);
+        if (world->geometry == nullptr) {
+            state.SkipWithError("no Shape with geometry");
+            return;
+        }
+        std::size_t triangles = 0;
+        for (auto _ : state) {
+            core::DiagnosticList diagnostics;
+            const MeshData mesh = buildMesh(*world->geometry, bumpMapped(), diagnostics);
+            triangles = mesh.triangleCount();
+            benchmark::DoNotOptimize(mesh.tangents.data());
+        }
+        report(state, triangles);
+    })->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+}
+
+/// The irregular mesh as a VRML 2.0 world, written by the classic writer.
+std::string irregularWorld(std::size_t triangles) {
+    nodes::Scene scene;
+    nodes::Node& shape = make(scene, "Shape");
+    shape.set("geometry", &irregularMesh(scene, triangles));
+    scene.roots().push_back(&shape);
+    scene.header().encoding = nodes::Encoding::X3dClassic;
+    scene.header().version = "3.3";
+    return parser::writeClassic(scene, nodes::Encoding::X3dClassic);
+}
+
 }  // namespace
 }  // namespace bumpview::geometry
 
-BENCHMARK_MAIN();
+// BUMPVIEW_BENCH_GRID_WORLD: the parser bench's grid world (bench/run_parse.sh writes
+// bench-worlds/mesh_1001.wrl); without it only the irregular mesh is compared with its parse.
+int main(int argc, char** argv) {
+    using namespace bumpview::geometry;
+    if (const char* grid = std::getenv("BUMPVIEW_BENCH_GRID_WORLD")) registerWorld("grid1001", grid, "");
+    registerWorld("irregular1M", "irregular.x3dv", irregularWorld(1000000));
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

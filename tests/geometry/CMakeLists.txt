@@ -7,6 +7,7 @@ bumpview_add_test(geometry_tests
     primitives_test.cpp
     sets_test.cpp
     tangents_test.cpp
+    texture_generator_test.cpp
   LIBRARIES bumpview::geometry)
 
 # Every corpus world through the real loader.

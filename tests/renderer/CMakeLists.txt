@@ -46,7 +46,21 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
     LABELS gl)
   target_compile_definitions(renderer_multitexture_gltests PRIVATE
     BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/multitexture_output")
+  # A baked world renders like the original (spec/geometry.md "Baking").
+  bumpview_add_test(renderer_bake_gltests
+    SOURCES
+      gl_test_context.cpp
+      bake_test_util.cpp
+      bake_gltest.cpp
+    LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
+    LABELS gl)
 endif()
+# convert --bake: baked worlds read back give the renderer the same meshes.
+bumpview_add_test(renderer_bake_tests
+  SOURCES
+    bake_test_util.cpp
+    bake_test.cpp
+  LIBRARIES bumpview::renderer bumpview::parser bumpview::scene)
 bumpview_add_test(renderer_tests
   SOURCES
     shader_key_test.cpp
