@@ -55,12 +55,17 @@ public:
             statistics.triangles += mesh.triangleCount();
         } else if (mesh.primitive == geometry::Primitive::Lines) {
             node = &scene_.createNode(standardType("IndexedLineSet"), loc);
+            // Segments that continue the previous one are joined back into a polyline, so the
+            // reader shares their vertex as the original did.
             nodes::MFInt32 coordIndex;
             coordIndex.reserve(mesh.indices.size() / 2 * 3);
             for (std::size_t i = 0; i + 1 < mesh.indices.size(); i += 2) {
-                coordIndex.push_back(static_cast<std::int32_t>(mesh.indices[i]));
+                const bool continues = i > 0 && mesh.indices[i] == mesh.indices[i - 1];
+                if (!continues) {
+                    if (i > 0) coordIndex.push_back(-1);
+                    coordIndex.push_back(static_cast<std::int32_t>(mesh.indices[i]));
+                }
                 coordIndex.push_back(static_cast<std::int32_t>(mesh.indices[i + 1]));
-                coordIndex.push_back(-1);
             }
             node->set<nodes::MFInt32>("coordIndex", std::move(coordIndex));
         } else {
@@ -159,6 +164,22 @@ std::vector<nodes::Node*> reachableNodes(nodes::Scene& scene) {
     return order;
 }
 
+/// True when a ROUTE reaches `geometry` or one of its property nodes (Coordinate, Normal,
+/// TextureCoordinate and a MultiTextureCoordinate's children, …): baking would freeze it.
+bool isAnimated(const nodes::Node& geometry, const std::unordered_set<const nodes::Node*>& routed) {
+    if (routed.contains(&geometry)) return true;
+    for (std::size_t f = 0; f < geometry.type().fields().size(); ++f) {
+        const nodes::FieldValue& value = geometry.value(f);
+        if (const nodes::SFNode* child = nodes::fieldIf<nodes::SFNode>(value); child != nullptr && *child != nullptr) {
+            if (routed.contains(*child)) return true;
+            if (const nodes::MFNode* sets = (*child)->find<nodes::MFNode>("texCoord"))
+                for (const nodes::Node* set : *sets)
+                    if (routed.contains(set)) return true;
+        }
+    }
+    return false;
+}
+
 }  // namespace
 
 BakeStatistics bakeGeometryInto(nodes::Scene& scene, const BakeOptions& options, core::DiagnosticSink& sink) {
@@ -170,6 +191,12 @@ BakeStatistics bakeGeometryInto(nodes::Scene& scene, const BakeOptions& options,
     std::unordered_map<const nodes::Node*, const scene::ShapeInstance*> instanceOfShape;
     for (const scene::ShapeInstance& shape : view.shapes) instanceOfShape.try_emplace(shape.shape, &shape);
 
+    std::unordered_set<const nodes::Node*> routed;
+    for (const nodes::Route& route : scene.routes()) {
+        routed.insert(route.fromNode);
+        routed.insert(route.toNode);
+    }
+
     geometry::MeshCache meshes{options.tessellation};
     Baker baker{scene, sink};
     struct Baked {
@@ -177,8 +204,8 @@ BakeStatistics bakeGeometryInto(nodes::Scene& scene, const BakeOptions& options,
         nodes::Node* node = nullptr;
     };
     std::unordered_map<const nodes::Node*, std::vector<Baked>> bakedOf;
-    std::unordered_set<const nodes::Node*> replaced;
     std::unordered_set<const nodes::Node*> reached;  // planned Shape nodes found in the written tree
+    std::unordered_set<const nodes::Node*> warnedAnimated;
     for (nodes::Node* shapeNode : reachableNodes(scene)) {
         const auto found = instanceOfShape.find(shapeNode);
         if (found == instanceOfShape.end()) continue;
@@ -188,6 +215,13 @@ BakeStatistics bakeGeometryInto(nodes::Scene& scene, const BakeOptions& options,
         nodes::Node* original = *field;
         const nodes::Node* effective = original->effective();
         if (effective == nullptr || !geometry::isSupportedGeometry(effective->type().name())) continue;
+        if (isAnimated(*original, routed)) {
+            if (warnedAnimated.insert(original).second)
+                sink.warning(original->loc(), "'" + original->type().name() +
+                                                  "' or one of its property nodes is the target or source of a "
+                                                  "ROUTE; it is written as it is, not baked");
+            continue;
+        }
         const ShapeGeometryPlan plan = planShapeGeometry(*found->second, technique.get());
         std::vector<Baked>& variants = bakedOf[original];
         nodes::Node* baked = nullptr;
@@ -202,7 +236,6 @@ BakeStatistics bakeGeometryInto(nodes::Scene& scene, const BakeOptions& options,
             variants.push_back({plan.requirements, baked});
         }
         shapeNode->set<nodes::SFNode>("geometry", baked);
-        replaced.insert(original);
         ++statistics.shapes;
     }
     if (reached.size() < instanceOfShape.size()) {
@@ -216,13 +249,6 @@ BakeStatistics bakeGeometryInto(nodes::Scene& scene, const BakeOptions& options,
                          " geometry is written as it is, not baked");
     }
 
-    // A ROUTE to or from a replaced geometry node would name fields the baked node lacks.
-    std::erase_if(scene.routes(), [&](const nodes::Route& route) {
-        if (!replaced.contains(route.fromNode) && !replaced.contains(route.toNode)) return false;
-        sink.warning(route.loc, "ROUTE '" + route.fromField + "' -> '" + route.toField +
-                                    "' touches a baked geometry node and is dropped");
-        return true;
-    });
     if (statistics.tangentSets > 0 && scene.header().version < "4.1")
         scene.header().version = "4.1";  // the Tangent node is X3D 4.1
     return statistics;

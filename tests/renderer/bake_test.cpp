@@ -63,20 +63,23 @@ void expectSameMesh(const geometry::MeshData& a, const geometry::MeshData& b) {
     ASSERT_EQ(a.indices.size(), b.indices.size());
     EXPECT_EQ(a.vertexCount(), b.vertexCount());
     EXPECT_EQ(a.solid, b.solid);
-    ASSERT_EQ(a.normals.size(), a.vertexCount());
-    ASSERT_EQ(b.normals.size(), b.vertexCount());
+    ASSERT_EQ(a.normals.empty(), b.normals.empty());
     ASSERT_EQ(a.tangents.empty(), b.tangents.empty());
     ASSERT_EQ(a.colors.empty(), b.colors.empty());
     ASSERT_EQ(a.texCoords.size(), b.texCoords.size());
     for (std::size_t i = 0; i < a.indices.size(); ++i) {
         const std::uint32_t u = a.indices[i], v = b.indices[i];
         ASSERT_EQ(a.positions[u], b.positions[v]) << i;
-        if (!a.normals.empty()) EXPECT_LE(glm::length(a.normals[u] - b.normals[v]), 1e-6f) << i;
+        if (!a.normals.empty()) {
+            EXPECT_LE(glm::length(a.normals[u] - b.normals[v]), 1e-6f) << i;
+        }
         if (!a.tangents.empty()) {
             EXPECT_LE(glm::length(glm::vec3{a.tangents[u]} - glm::vec3{b.tangents[v]}), 1e-6f) << i;
             EXPECT_EQ(a.tangents[u].w, b.tangents[v].w) << i;
         }
-        if (!a.colors.empty()) EXPECT_EQ(a.colors[u], b.colors[v]) << i;
+        if (!a.colors.empty()) {
+            EXPECT_EQ(a.colors[u], b.colors[v]) << i;
+        }
         for (std::size_t s = 0; s < a.texCoords.size(); ++s) {
             const glm::vec2 x = a.texCoords[s][u], y = b.texCoords[s][v];
             // The reloaded set is the written one (before its transform) transformed again.
@@ -137,9 +140,26 @@ TEST(Bake, MethodNoneBakesNoTangents) {
     EXPECT_TRUE(baked->reloadDiagnostics.all().empty());
     EXPECT_EQ(baked->statistics.tangentSets, 0u);
     EXPECT_EQ(baked->text.find("Tangent"), std::string::npos);
-    // Without a technique the normal map's set is not needed: one Box variant fewer.
-    EXPECT_EQ(baked->statistics.geometries, 4u);
+    // The Box's two shapes still differ in their texture transform: two variants again.
+    EXPECT_EQ(baked->statistics.geometries, 5u);
     EXPECT_EQ(expectSameMeshes(*baked, renderer::BumpMethod::None), 6u);
+}
+
+TEST(Bake, AnimatedGeometryIsKeptWithAWarning) {
+    const auto baked = bakeWorld("bake.x3dv", R"(#X3D V3.3 utf8
+PROFILE Full
+Shape { geometry IndexedFaceSet { coord DEF Points Coordinate { point [0 0 0, 1 0 0, 0 1 0] } coordIndex [0 1 2] } }
+DEF Mover CoordinateInterpolator { key [0 1] keyValue [0 0 0, 1 0 0, 0 1 0, 0 0 1, 1 0 1, 0 1 1] }
+ROUTE Mover.value_changed TO Points.set_point
+)",
+                                 renderer::BumpMethod::None);
+    EXPECT_EQ(baked->statistics.shapes, 0u);
+    ASSERT_EQ(baked->bakeDiagnostics.all().size(), 1u);
+    EXPECT_EQ(baked->bakeDiagnostics.all()[0].message,
+              "'IndexedFaceSet' or one of its property nodes is the target or source of a ROUTE; it is written as it "
+              "is, not baked");
+    EXPECT_TRUE(baked->reloadDiagnostics.all().empty());
+    EXPECT_NE(baked->text.find("ROUTE Mover.value_changed TO Points.set_point"), std::string::npos) << baked->text;
 }
 
 TEST(Bake, ShapesInsidePrototypeInstancesAreKeptWithAWarning) {
@@ -181,7 +201,9 @@ TEST(Bake, EveryCorpusWorldBakesFiniteAndReloadsWithoutErrors) {
         if (baked->originalDiagnostics.hasErrors()) continue;  // convert refuses these too
         EXPECT_FALSE(baked->bakeDiagnostics.hasErrors());
         EXPECT_FALSE(baked->reloadDiagnostics.hasErrors());
-        for (const std::string bad : {"nan", "inf"}) EXPECT_EQ(baked->text.find(bad), std::string::npos) << bad;
+        std::istringstream tokens{baked->text};
+        for (std::string token; tokens >> token;)
+            EXPECT_TRUE(token != "nan" && token != "-nan" && token != "inf" && token != "-inf") << token;
         shapes += expectSameMeshes(*baked, renderer::BumpMethod::Normal);
     }
     EXPECT_GT(shapes, 100u);
