@@ -132,10 +132,16 @@ MeshData buildIndexedFaceSet(const BuildContext& context) {
     soup.normalMode = a.normalPerVertex ? NormalMode::Crease : NormalMode::Flat;
     const bool indexedTexCoords =
         std::any_of(soup.texCoordSets.begin(), soup.texCoordSets.end(), [](const TexCoordSet& s) { return !s.byPoint; });
+    // Per-vertex attributes without their own index field are indexed by point: no corner lists.
+    const bool normalsByPoint = a.normalPerVertex && normalIndex.empty();
+    const bool colorsByPoint = a.colorPerVertex && colorIndex.empty();
+    soup.normalsByPoint = a.normals && normalsByPoint;
+    soup.tangentsByPoint = a.tangents && normalsByPoint;
+    soup.colorsByPoint = a.colors && colorsByPoint;
     soup.cornerPoint.reserve(coordIndex.size());
-    if (a.normals) soup.cornerNormal.reserve(coordIndex.size());
-    if (a.tangents) soup.cornerTangent.reserve(coordIndex.size());
-    if (a.colors) soup.cornerColor.reserve(coordIndex.size());
+    if (a.normals && !normalsByPoint) soup.cornerNormal.reserve(coordIndex.size());
+    if (a.tangents && !normalsByPoint) soup.cornerTangent.reserve(coordIndex.size());
+    if (a.colors && !colorsByPoint) soup.cornerColor.reserve(coordIndex.size());
     if (indexedTexCoords) soup.cornerTexCoord.reserve(coordIndex.size());
 
     FaceChecker checker{context, soup.points, points.valid, "coordIndex"};
@@ -153,14 +159,14 @@ MeshData buildIndexedFaceSet(const BuildContext& context) {
                 // §13.3.6: per-vertex indices follow coordIndex's layout (or are
                 // coordIndex); per-face ones count faces (or are the face number).
                 const auto faceNumber = static_cast<std::int32_t>(face);
-                if (a.normals || a.tangents) {
+                if ((a.normals || a.tangents) && !normalsByPoint) {
                     const std::int32_t n = a.normalPerVertex
                                                ? (normalIndex.empty() ? coordIndex[k] : at(normalIndex, k))
                                                : (normalIndex.empty() ? faceNumber : at(normalIndex, face));
                     if (a.normals) soup.cornerNormal.push_back(n);
                     if (a.tangents) soup.cornerTangent.push_back(n);
                 }
-                if (a.colors)
+                if (a.colors && !colorsByPoint)
                     soup.cornerColor.push_back(a.colorPerVertex
                                                    ? (colorIndex.empty() ? coordIndex[k] : at(colorIndex, k))
                                                    : (colorIndex.empty() ? faceNumber : at(colorIndex, face)));

@@ -116,17 +116,19 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
                           std::vector<std::uint32_t>& triangleCorners, core::SourceLoc loc, std::string_view nodeName,
                           core::DiagnosticSink& sink, MeshData& mesh) {
     const std::size_t cornerCount = soup.faceStart[faceCount];
-    const bool explicitNormals = !soup.cornerNormal.empty();
+    const bool explicitNormals = !soup.cornerNormal.empty() || soup.normalsByPoint;
     const std::size_t setCount = soup.texCoordSets.empty() ? 0 : output.texCoordSets;
-    const bool withColors = output.colors && !soup.cornerColor.empty();
-    bool withTangents = !soup.cornerTangent.empty();
+    const bool withColors = output.colors && (!soup.cornerColor.empty() || soup.colorsByPoint);
+    const bool explicitTangents = !soup.cornerTangent.empty() || soup.tangentsByPoint;
+    bool withTangents = explicitTangents;
     if (output.normals &&
-        (explicitNormals ? !indexedByPoint(soup.cornerNormal, soup, cornerCount) : mode != NormalMode::Smooth))
+        (explicitNormals ? !soup.normalsByPoint && !indexedByPoint(soup.cornerNormal, soup, cornerCount)
+                         : mode != NormalMode::Smooth))
         return false;
     for (std::size_t s = 0; s < setCount; ++s)
         if (!soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].byPoint) return false;
-    if (withColors && !indexedByPoint(soup.cornerColor, soup, cornerCount)) return false;
-    if (withTangents && !indexedByPoint(soup.cornerTangent, soup, cornerCount)) return false;
+    if (withColors && !soup.colorsByPoint && !indexedByPoint(soup.cornerColor, soup, cornerCount)) return false;
+    if (withTangents && !soup.tangentsByPoint && !indexedByPoint(soup.cornerTangent, soup, cornerCount)) return false;
 
     constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> vertexOfPoint(soup.points.size(), kNone);
@@ -229,7 +231,7 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
     for (std::size_t s = 0; s < setCount; ++s)
         reportMissing(sink, loc, nodeName, missingTexCoords[s], texCoordWhat(s, setCount),
                       soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values.size(), "(0, 0) is used");
-    if (!soup.cornerTangent.empty() && !withTangents)
+    if (explicitTangents && !withTangents)
         reportMissing(sink, loc, nodeName, cornersWithoutValue(soup, cornerCount, soup.tangents), "'tangent' vector",
                       soup.tangents.size(), "the 'Tangent' node is ignored and tangents are generated");
     return true;
@@ -270,16 +272,27 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
         return mesh;
     }
 
+    // Attributes indexed by point keep no corner list; this path reads lists.
+    std::vector<std::int32_t> pointIndices;
+    const auto cornerList = [&](const std::vector<std::int32_t>& list, bool byPoint) -> const std::vector<std::int32_t>& {
+        if (!byPoint) return list;
+        if (pointIndices.empty()) pointIndices.assign(soup.cornerPoint.begin(), soup.cornerPoint.end());
+        return pointIndices;
+    };
+    const std::vector<std::int32_t>& cornerNormal = cornerList(soup.cornerNormal, soup.normalsByPoint);
+    const std::vector<std::int32_t>& cornerTangent = cornerList(soup.cornerTangent, soup.tangentsByPoint);
+    const std::vector<std::int32_t>& cornerColor = cornerList(soup.cornerColor, soup.colorsByPoint);
+
     // Normals per corner.
     std::vector<glm::vec3> cornerNormals;
     Missing missingNormals;
     if (output.normals) {
-        const bool explicitNormals = !soup.cornerNormal.empty();
+        const bool explicitNormals = !cornerNormal.empty();
         // With a complete, valid Normal node nothing needs computing.
         bool needComputed = !explicitNormals;
         for (std::size_t c = 0; c < cornerCount && !needComputed; ++c) {
             glm::vec3 n{0.0f};
-            needComputed = !lookUp(soup.normals, soup.cornerNormal, c, n) || !isFinite(n) || n == glm::vec3{0.0f};
+            needComputed = !lookUp(soup.normals, cornerNormal, c, n) || !isFinite(n) || n == glm::vec3{0.0f};
         }
         std::vector<glm::vec3> faceNormal(needComputed ? faceCount : 0);
         std::vector<std::uint32_t> cornerFace(needComputed ? cornerCount : 0);
@@ -327,7 +340,7 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
         for (std::size_t c = 0; c < cornerCount; ++c) {
             if (explicitNormals) {
                 glm::vec3 n{0.0f};
-                if (lookUp(soup.normals, soup.cornerNormal, c, n) && isFinite(n)) {
+                if (lookUp(soup.normals, cornerNormal, c, n) && isFinite(n)) {
                     const glm::vec3 unit = normalizeOr(n, glm::vec3{0.0f});
                     if (unit != glm::vec3{0.0f}) {
                         cornerNormals[c] = unit;
@@ -358,13 +371,13 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
 
     // Pack each corner's attributes, then merge corners of the same point whose
     // attributes are bitwise equal.
-    const bool withColors = output.colors && !soup.cornerColor.empty();
-    bool withTangents = !soup.cornerTangent.empty();
+    const bool withColors = output.colors && !cornerColor.empty();
+    bool withTangents = !cornerTangent.empty();
     Missing missingTangents, missingColors;
     if (withTangents) {
         for (std::size_t c = 0; c < cornerCount; ++c) {
             glm::vec4 t{0.0f};
-            if (!lookUp(soup.tangents, soup.cornerTangent, c, t) || !isFinite(t)) missingTangents.add();
+            if (!lookUp(soup.tangents, cornerTangent, c, t) || !isFinite(t)) missingTangents.add();
         }
         if (missingTangents.count > 0) withTangents = false;
     }
@@ -393,7 +406,7 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
         }
         if (withColors) {
             glm::vec4 color{1.0f};
-            if (!lookUp(soup.colors, soup.cornerColor, c, color) || !isFinite(color)) {
+            if (!lookUp(soup.colors, cornerColor, c, color) || !isFinite(color)) {
                 missingColors.add();
                 color = glm::vec4{1.0f};
             }
@@ -402,7 +415,7 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
         }
         if (withTangents) {
             glm::vec4 t{1.0f, 0.0f, 0.0f, 1.0f};
-            lookUp(soup.tangents, soup.cornerTangent, c, t);
+            lookUp(soup.tangents, cornerTangent, c, t);
             glm::vec3 direction = normalizeOr(glm::vec3{t}, glm::vec3{0.0f});
             if (direction == glm::vec3{0.0f}) direction = glm::vec3{1.0f, 0.0f, 0.0f};
             const glm::vec4 tangent{direction, t.w < 0.0f ? -1.0f : 1.0f};

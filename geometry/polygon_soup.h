@@ -55,6 +55,12 @@ struct PolygonSoup {
     std::vector<std::int32_t> cornerColor;
     std::vector<TexCoordSet> texCoordSets;
     std::vector<std::int32_t> cornerTexCoord;
+    /// True: that attribute's corner list is left empty because each corner's point indexes
+    /// its values (per-vertex attributes without their own index field); saves a list as
+    /// long as cornerPoint.
+    bool normalsByPoint = false;
+    bool tangentsByPoint = false;
+    bool colorsByPoint = false;
 
     bool convex = true;
     bool ccw = true;

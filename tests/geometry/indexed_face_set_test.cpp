@@ -222,6 +222,42 @@ TEST(IndexedFaceSet, IndexFieldsFollowTheSpecRules) {
     }
 }
 
+TEST(IndexedFaceSet, PerVertexAttributesWithoutIndexFieldsFollowThePointsWhenCornersSplit) {
+    // Per-vertex Normal, Color and Tangent without their index fields are read by point
+    // (no corner lists); the per-face texCoordIndex forces the per-corner merge path.
+    NodeFactory f;
+    nodes::Node& ifs = f.make("IndexedFaceSet");
+    ifs.set("coord", &coordinate(f, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
+    ifs.set("coordIndex", nodes::MFInt32{0, 1, 2, -1, 0, 2, 3, -1});
+    nodes::Node& texCoord = f.make("TextureCoordinate");
+    texCoord.set("point", nodes::MFVec2f{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {2, 2}});
+    ifs.set("texCoord", &texCoord);
+    ifs.set("texCoordIndex", nodes::MFInt32{0, 1, 2, -1, 4, 2, 3, -1});
+    const nodes::MFVec3f normals = {{0, 0, 1}, {0, 0.6f, 0.8f}, {0.6f, 0, 0.8f}, {0, -0.6f, 0.8f}};
+    nodes::Node& normal = f.make("Normal");
+    normal.set("vector", normals);
+    ifs.set("normal", &normal);
+    const nodes::MFVec4f tangents = {{1, 0, 0, 1}, {1, 0, 0, -1}, {0, 1, 0, 1}, {1, 0, 0, 1}};
+    nodes::Node& tangent = f.make("Tangent");
+    tangent.set("vector", tangents);
+    ifs.set("tangent", &tangent);
+    nodes::Node& color = f.make("Color");
+    color.set("color", nodes::MFColor{{glm::vec3(1, 0, 0)}, {glm::vec3(0, 1, 0)}, {glm::vec3(0, 0, 1)}, {glm::vec3(1)}});
+    ifs.set("color", &color);
+    core::DiagnosticList diagnostics;
+    const MeshData m = buildMesh(ifs, allOf(true), diagnostics);
+    EXPECT_TRUE(diagnostics.all().empty());
+    ASSERT_EQ(m.vertexCount(), 5u);  // point 0 splits: texture coordinates 0 and 4
+    const std::uint32_t cornerPoint[] = {0, 1, 2, 0, 2, 3};
+    for (std::size_t i = 0; i < 6; ++i) {
+        const std::uint32_t v = m.indices[i], p = cornerPoint[i];
+        EXPECT_EQ(m.positions[v], glm::vec3(p == 1 || p == 2 ? 1 : 0, p >= 2 ? 1 : 0, 0)) << i;
+        EXPECT_EQ(m.normals[v], normals[p]) << i;
+        EXPECT_EQ(m.tangents[v], tangents[p]) << i;
+        EXPECT_EQ(m.colors[v], glm::vec4(color.get<nodes::MFColor>("color")[p].rgb, 1.0f)) << i;
+    }
+}
+
 TEST(IndexedFaceSet, BadIndicesWarnAtTheNodeAndSkipTheFace) {
     NodeFactory f;
     nodes::Node& ifs = f.make("IndexedFaceSet");
