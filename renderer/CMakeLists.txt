@@ -83,6 +83,8 @@ add_library(bumpview_renderer
   renderer.cpp
   overlay.cpp
   multitexture.cpp
+  shape_plan.cpp
+  bake.cpp
 )
 add_library(bumpview::renderer ALIAS bumpview_renderer)
 target_include_directories(bumpview_renderer PUBLIC
