@@ -55,12 +55,18 @@ float bumpClampedCosine(vec3 v) { return max(v.z, BUMP_MIN_COSINE); }
 uniform float bumpLayerScale;
 
 // Layers of a march along a direction whose tangent-space z is `cosine`:
-// round(mix(maxLayers, minLayers, cosine)·layerScale), kept in [1, BUMP_MAX_LAYERS] whatever
-// the inputs (the clamp also guards drivers that mis-evaluate the mix, Castle PR #326; a NaN
-// scale fails the comparison and gives 1 layer).
-int bumpLayerCount(float cosine, int minLayers, int maxLayers) {
-    float layers = floor(mix(float(maxLayers), float(minLayers), clamp(cosine, 0.0, 1.0)) * bumpLayerScale + 0.5);
+// round(min(mix(maxLayers, minLayers, cosine), needed)·layerScale), kept in [1, BUMP_MAX_LAYERS]
+// whatever the inputs (the clamp also guards drivers that mis-evaluate the mix, Castle PR #326;
+// a NaN scale fails the comparison and gives 1 layer, a NaN `needed` is ignored). `needed`
+// caps the count for marches that follow the length of the shift (relief).
+int bumpLayerCountAtMost(float cosine, int minLayers, int maxLayers, float needed) {
+    float cap = mix(float(maxLayers), float(minLayers), clamp(cosine, 0.0, 1.0));
+    float layers = floor((needed < cap ? needed : cap) * bumpLayerScale + 0.5);
     return layers >= 1.0 ? min(int(min(layers, float(BUMP_MAX_LAYERS))), BUMP_MAX_LAYERS) : 1;
+}
+
+int bumpLayerCount(float cosine, int minLayers, int maxLayers) {
+    return bumpLayerCountAtMost(cosine, minLayers, maxLayers, float(BUMP_MAX_LAYERS));
 }
 
 // The result of a march: the first layer at or below the surface (uv, layer,

@@ -347,7 +347,7 @@ TEST(SteepShadow, ShadowRemovesOnlyThatLightsDiffuse) {
 // quad (V.z ≈ 1) with a colour texture, for a map at the polygon (A = 1) and one all
 // at the deepest point (A = 0), lit head-on by one light; spec/techniques.md "Cost".
 // A = 0 head-on: steep marches all round(mix(30, 10, 1)) = 10 layers (11 heights),
-// relief 8 layers + 5 bisections, steep-shadow adds round(mix(24, 8, 1)) − 1 = 7 shadow
+// relief one layer and no refinement (the shift is nil at the centre), steep-shadow adds round(mix(24, 8, 1)) − 1 = 7 shadow
 // steps, castle-steep's float steps end after 10 or 11 decrements.
 struct TapCase {
     BumpMethod method;
@@ -362,7 +362,7 @@ TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
         {BumpMethod::None, 1, 1, 1},         {BumpMethod::Normal, 2, 2, 2},
         {BumpMethod::Parallax, 3, 3, 3},     {BumpMethod::ParallaxLimited, 3, 3, 3},
         {BumpMethod::Steep, 3, 13, 13},      {BumpMethod::SteepShadow, 3, 20, 20},
-        {BumpMethod::Relief, 3, 16, 16},     {BumpMethod::CastleSteep, 3, 13, 14},
+        {BumpMethod::Relief, 3, 4, 4},       {BumpMethod::CastleSteep, 3, 13, 14},
     };
     constexpr int kSize = 32;
     for (const TapCase& c : kCases) {
