@@ -39,10 +39,8 @@ add_custom_command(
 
 # The measured trade-off table that `--method auto` chooses from (spec/tradeoff.md).
 set(BUMPVIEW_TRADEOFF_CSV ${PROJECT_SOURCE_DIR}/bench/results/tradeoff.csv)
-set(BUMPVIEW_TRADEOFF_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embed_tradeoff.cmake)
-if(EXISTS ${BUMPVIEW_TRADEOFF_CSV})
-  list(APPEND BUMPVIEW_TRADEOFF_DEPENDS ${BUMPVIEW_TRADEOFF_CSV})
-endif()
+# Committed with the project (bench/RESULTS.md has the command that made it), so always a dependency.
+set(BUMPVIEW_TRADEOFF_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embed_tradeoff.cmake ${BUMPVIEW_TRADEOFF_CSV})
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_table.cpp
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/tradeoff_table.cpp

@@ -113,7 +113,8 @@ std::vector<Config> sweepConfigs(bool quick) {
     out.push_back({BumpMethod::Normal, 1.0f, 0, true, false});
     out.push_back({BumpMethod::Parallax, 1.0f, 0, true, false});
     out.push_back({BumpMethod::ParallaxLimited, 1.0f, 0, true, false});
-    const std::vector<float> layerScales = quick ? std::vector<float>{0.25f, 1.0f} : std::vector<float>{0.25f, 0.5f, 1.0f, 2.0f};
+    const std::vector<float> layerScales =
+        quick ? std::vector<float>{0.25f, 1.0f} : std::vector<float>{0.125f, 0.25f, 0.5f, 1.0f, 2.0f};
     for (float scale : layerScales) {
         out.push_back({BumpMethod::Steep, scale, scaledLayers(30, scale), true, false});
         out.push_back({BumpMethod::SteepShadow, scale, scaledLayers(30, scale), true, true});
@@ -638,10 +639,11 @@ bool runTradeoff(const TradeoffOptions& options, std::ostream& log) {
             // Ground truth per angle.
             std::vector<FrameTruth> frames;
             {
-                renderer::RendererOptions colorOptions{BumpMethod::Normal};
+                renderer::RendererOptions colorOptions;
+                colorOptions.method = BumpMethod::Normal;
                 renderer::Renderer truthColor(truthScene->diagnostics, colorOptions);
                 truthColor.setWorld(truthScene->world, truthScene->sources);
-                renderer::RendererOptions uvOptions{BumpMethod::Normal};
+                renderer::RendererOptions uvOptions = colorOptions;
                 uvOptions.outputShiftedUV = true;
                 renderer::Renderer truthUv(truthScene->diagnostics, uvOptions);
                 truthUv.setWorld(truthScene->world, truthScene->sources);
@@ -670,7 +672,8 @@ bool runTradeoff(const TradeoffOptions& options, std::ostream& log) {
             }
             const std::size_t firstRow = rows.size();
             for (const Config& config : configs) {
-                renderer::RendererOptions base{config.method};
+                renderer::RendererOptions base;
+                base.method = config.method;
                 base.technique.layerScale = config.layerScale;
                 renderer::Renderer colorRenderer(techniqueScene->diagnostics, base);
                 colorRenderer.setWorld(techniqueScene->world, techniqueScene->sources);
@@ -698,7 +701,9 @@ bool runTradeoff(const TradeoffOptions& options, std::ostream& log) {
                         uvs = renderFloat(*uvRenderer, frame.camera);
                         taps = renderFloat(*tapRenderer, frame.camera);
                     }
-                    measure(config, frame, color, config.glsl ? &uvs : nullptr, config.glsl ? &taps : nullptr,
+                    // `none` ignores the normal map, so its program has no bump uv to report.
+                    const bool measuresUV = config.glsl && config.method != BumpMethod::None;
+                    measure(config, frame, color, measuresUV ? &uvs : nullptr, config.glsl ? &taps : nullptr,
                             map.field, row);
                     row.frameMs = medianFrameMs(colorRenderer, frame.camera, timedFrames);
                     rows.push_back(row);

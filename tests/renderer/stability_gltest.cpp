@@ -7,6 +7,7 @@
 // bounded) and, where spec/techniques.md states one, the bound of the uv shift.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -44,10 +45,21 @@ int maximumTaps(BumpMethod m) {
         case BumpMethod::ParallaxLimited: return 3;
         case BumpMethod::Steep: return 33;
         case BumpMethod::SteepShadow: return 33 + 2 * 23;  // both lights of world()
-        case BumpMethod::Relief: return 32;
+        case BumpMethod::Relief: return 29;
         case BumpMethod::CastleSteep: return 65 + 1 + 1;
         case BumpMethod::Displace: return 2;
         default: return 0;
+    }
+}
+
+/// The most fetches at any TechniqueOptions::layerScale: every march loop stops at
+/// BUMP_MAX_LAYERS = 64 layers (64 + 1 heights; 63 shadow steps per light; relief adds 2).
+int maximumTapsAtAnyLayerScale(BumpMethod m) {
+    switch (m) {
+        case BumpMethod::Steep: return 65 + 1 + 1;
+        case BumpMethod::SteepShadow: return 65 + 1 + 1 + 2 * 63;
+        case BumpMethod::Relief: return 65 + 2 + 1 + 1;
+        default: return maximumTaps(m);
     }
 }
 
@@ -124,7 +136,7 @@ struct Output {
 
 constexpr int kSize = 64;
 
-Output render(const std::string& text, BumpMethod method) {
+Output render(const std::string& text, BumpMethod method, float layerScale = 1.0f) {
     Output out;
     auto loaded = loadWorldString(text);
     out.diagnostics = loaded->messages();
@@ -133,7 +145,9 @@ Output render(const std::string& text, BumpMethod method) {
     const renderer::Camera camera = renderer::initialCamera(loaded->world, loaded->world.viewpoints.empty() ? -1 : 0,
                                                             kSize, kSize);
     auto pass = [&](bool uv, bool taps) {
-        renderer::RendererOptions options{method};
+        renderer::RendererOptions options;
+        options.method = method;
+        options.technique.layerScale = layerScale;
         options.outputShiftedUV = uv;
         options.countTaps = taps;
         renderer::Renderer r(loaded->diagnostics, options);
@@ -164,7 +178,7 @@ protected:
     /// `normal` technique's output) within the stated bound when `scale` is given.
     Output check(const std::string& text, double scale = -1.0) {
         const BumpMethod method = GetParam();
-        Output out = render(text, method);
+        Output out = render(text, method, layerScale_);
         EXPECT_EQ(out.errors, 0u) << out.diagnostics;
         EXPECT_EQ(out.glErrors, "");
         EXPECT_EQ(nonFinite(out.color), 0) << "colour";
@@ -173,7 +187,8 @@ protected:
         EXPECT_EQ(nonFinite(out.taps), 0) << "taps";
         float most = 0.0f;
         for (std::size_t i = 0; i < out.taps.size(); i += 4) most = std::max(most, out.taps[i]);
-        EXPECT_LE(most, static_cast<float>(maximumTaps(method)));
+        const int allowed = layerScale_ == 1.0f ? maximumTaps(method) : maximumTapsAtAnyLayerScale(method);
+        EXPECT_LE(most, static_cast<float>(allowed));
         if (scale >= 0.0 && hasShiftBound(method) && method != BumpMethod::Displace) {
             const Output unshifted = render(text, BumpMethod::Normal);
             double largest = 0.0;
@@ -186,6 +201,7 @@ protected:
         }
         return out;
     }
+    float layerScale_ = 1.0f;  ///< TechniqueOptions::layerScale of the technique under test.
 };
 
 std::string grazing(double degrees) {
@@ -311,6 +327,20 @@ TEST_P(Stability, TrianglesOfOneMillionth) {
     for (std::size_t i = 0; i < out.color.size(); i += 4)
         if (out.color[i] + out.color[i + 1] + out.color[i + 2] > 0.0f) ++covered;
     EXPECT_GT(covered, kSize * kSize / 10) << "the tiny quad should fill much of the view";
+}
+
+// The bench's step sweep multiplies every layer count (TechniqueOptions::layerScale): none, a huge
+// and a NaN factor must still end every loop within BUMP_MAX_LAYERS, at a grazing 89.9° view of a
+// deep map where the marches are longest.
+TEST_P(Stability, LayerScaleExtremesKeepEveryLoopBounded) {
+    if (!ensureGlContext()) return;
+    Surface s;
+    s.heightScale = "0.1";
+    for (float layerScale : {0.0f, 1e6f, std::numeric_limits<float>::quiet_NaN()}) {
+        SCOPED_TRACE("layerScale " + number(layerScale));
+        layerScale_ = layerScale;
+        check(world(grazing(89.9), s), 0.1);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryTechnique, Stability, ::testing::ValuesIn(implementedMethods()), methodName);
