@@ -150,41 +150,20 @@ void addRenderCommand(CLI::App& app) {
         double prepareMs = 0.0;
         std::vector<std::uint8_t> pixels;
         renderer::BumpMethod usedMethod = *method;
+        nlohmann::json autoChoices = nlohmann::json::array();
         {
             renderer::RendererOptions rendererOptions;
             rendererOptions.method = *method;
             rendererOptions.technique.embossVariant = *embossVariant;
-            const renderer::Camera autoCamera = renderer::initialCamera(world, viewpointIndex, width, height);
-            if (automatic) {
-                // Per shape: the cheapest measured configuration under --max-error at its view angle and
-                // heightMapScale (spec/tradeoff.md "Auto"). The renderer runs one technique per frame, so the
-                // frame uses the most expensive shape's choice, which keeps every shape under the bound.
-                const renderer::AutoMethodTable& table = renderer::AutoMethodTable::builtIn();
-                std::optional<renderer::AutoChoice> frameChoice;
-                for (const scene::ShapeInstance& shape : world.shapes) {
-                    if (shape.bump.source == scene::NormalMapSource::None) continue;
-                    const double angle = renderer::shapeViewAngleDegrees(shape.worldBounds, autoCamera.position);
-                    const renderer::AutoChoice choice = table.choose(angle, shape.bump.heightScale, options->maxError);
-                    std::cerr << "bumpview render: note: auto: shape at " << angle << "° with heightMapScale "
-                              << shape.bump.heightScale << ": " << renderer::bumpMethodName(choice.method)
-                              << (choice.steps ? "/" + std::to_string(choice.steps) : "") << ", uv error p95 "
-                              << choice.expectedError << " texels, " << choice.taps << " taps"
-                              << (choice.withinBound ? "" : " (nothing measured meets --max-error: most accurate)")
-                              << '\n';
-                    if (!frameChoice || choice.taps > frameChoice->taps) frameChoice = choice;
-                }
-                if (frameChoice) {
-                    rendererOptions.method = frameChoice->method;
-                    rendererOptions.technique.layerScale = frameChoice->layerScale;
-                }
-            }
+            // Auto: the renderer picks per shape and frame (spec/tradeoff.md "Auto").
+            if (automatic) rendererOptions.autoMaxError = options->maxError;
             renderer::Renderer renderer(diagnostics, rendererOptions);
             progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
             const auto prepareStart = Clock::now();
             renderer.setWorld(world, sources);
             prepareMs = millisecondsSince(prepareStart);
             renderer::OffscreenTarget target(width, height);
-            const renderer::Camera& camera = autoCamera;
+            const renderer::Camera camera = renderer::initialCamera(world, viewpointIndex, width, height);
             for (int frame = 0; frame < options->frames; ++frame) {
                 target.bind();
                 const auto frameStart = Clock::now();
@@ -197,6 +176,22 @@ void addRenderCommand(CLI::App& app) {
             pixels = target.readRgba8();
             statistics = renderer.statistics();
             usedMethod = renderer.method();
+            for (const renderer::AutoShapeChoice& shape : renderer.autoChoicesLastFrame()) {
+                const renderer::AutoChoice& choice = shape.choice;
+                std::cerr << "bumpview render: note: auto: shape at " << shape.viewAngleDegrees
+                          << "° with heightMapScale " << shape.shape->bump.heightScale << ": "
+                          << renderer::bumpMethodName(choice.method)
+                          << (choice.steps ? "/" + std::to_string(choice.steps) : "") << ", uv error p95 "
+                          << choice.expectedError << " texels, " << choice.taps << " taps"
+                          << (choice.withinBound ? "" : " (nothing measured meets --max-error: most accurate)") << '\n';
+                autoChoices.push_back({{"view_angle_deg", shape.viewAngleDegrees},
+                                       {"height_scale", shape.shape->bump.heightScale},
+                                       {"method", renderer::bumpMethodName(choice.method)},
+                                       {"steps", choice.steps},
+                                       {"expected_uv_err_p95", choice.expectedError},
+                                       {"taps", choice.taps},
+                                       {"within_bound", choice.withinBound}});
+            }
         }
         failed = failed || diagnostics.hasErrors();
         printDiagnostics();
@@ -217,7 +212,9 @@ void addRenderCommand(CLI::App& app) {
             const nlohmann::json json = {
                 {"world", options->world},
                 {"method", options->method},
-                {"method_used", renderer::bumpMethodName(usedMethod)},
+                {"method_used",
+                 automatic ? std::string("per shape") : std::string(renderer::bumpMethodName(usedMethod))},
+                {"auto_choices", autoChoices},
                 {"size", {width, height}},
                 {"gl_renderer", info.renderer},
                 {"times_ms",

@@ -55,6 +55,7 @@ void addViewCommand(CLI::App& app) {
         std::string size = "1024x768";
         std::string viewpoint;
         std::string method = "none";
+        double maxError = 1.0;
         int frames = 0;
         std::string screenshot;
     };
@@ -63,7 +64,12 @@ void addViewCommand(CLI::App& app) {
     command->add_option("WORLD", options->world, "world file")->required()->check(CLI::ExistingFile);
     command->add_option("--size", options->size, "window size WxH")->capture_default_str();
     command->add_option("--viewpoint", options->viewpoint, "start viewpoint: 0-based index, description or DEF name");
-    command->add_option("--method", options->method, "bump-mapping technique (M cycles)")->capture_default_str();
+    command->add_option("--method", options->method, "bump-mapping technique, or auto (M cycles)")
+        ->capture_default_str();
+    command->add_option("--max-error", options->maxError,
+                        "with --method auto: largest uv error (texels, 95th percentile) of the measured table")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     command->add_option("--frames", options->frames, "close after this many frames (0: run until closed)")
         ->check(CLI::Range(0, 100000000));
     command->add_option("--screenshot", options->screenshot, "write the last frame to this PNG when closing");
@@ -72,7 +78,9 @@ void addViewCommand(CLI::App& app) {
         if (std::sscanf(options->size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0 ||
             width > 16384 || height > 16384)
             throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + options->size + "'");
-        const std::optional<renderer::BumpMethod> requested = renderer::bumpMethodFromName(options->method);
+        const bool automatic = options->method == "auto";
+        const std::optional<renderer::BumpMethod> requested =
+            automatic ? renderer::BumpMethod::Normal : renderer::bumpMethodFromName(options->method);
         if (!requested) throw CLI::ValidationError("--method", "unknown method '" + options->method + "'");
         if (!renderer::isImplemented(*requested))
             throw CLI::ValidationError("--method", "method '" + options->method + "' is not implemented yet");
@@ -112,6 +120,8 @@ void addViewCommand(CLI::App& app) {
         {
             renderer::RendererOptions rendererOptions;
             rendererOptions.method = *requested;
+            // Auto: the renderer picks per shape and frame from the view (spec/tradeoff.md "Auto"); M leaves it.
+            if (automatic) rendererOptions.autoMaxError = options->maxError;
             renderer::Renderer renderer(diagnostics, rendererOptions);
             progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
             renderer.setWorld(world, sources);
@@ -221,11 +231,12 @@ void addViewCommand(CLI::App& app) {
                 ++frame;
                 // The overlay is the window title (no text rendering in the window).
                 if (frame % 10 == 1) {
+                    const std::string method = renderer.autoChoicesLastFrame().empty()
+                                                   ? std::string(renderer::bumpMethodName(renderer.method()))
+                                                   : "auto per shape";
                     char title[256];
-                    std::snprintf(title, sizeof title, "bumpview — %s — %.*s — %s — %.2f ms/frame",
-                                  options->world.c_str(),
-                                  static_cast<int>(renderer::bumpMethodName(renderer.method()).size()),
-                                  renderer::bumpMethodName(renderer.method()).data(),
+                    std::snprintf(title, sizeof title, "bumpview — %s — %s — %s — %.2f ms/frame",
+                                  options->world.c_str(), method.c_str(),
                                   navigator.mode() == renderer::Navigator::Mode::Examine ? "Examine" : "Walk", frameMs);
                     window->setTitle(title);
                 }

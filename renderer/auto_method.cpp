@@ -6,6 +6,10 @@
 #include <map>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
 namespace bumpview::renderer {
 
@@ -46,11 +50,16 @@ bool isCandidate(BumpMethod method) {
            method == BumpMethod::Steep || method == BumpMethod::SteepShadow || method == BumpMethod::Relief;
 }
 
-/// The smallest measured value ≥ `query`, else the largest measured.
+/// The smallest measured value ≥ `query`, else the largest measured; 0 when nothing was measured.
 double nextMeasured(const std::vector<double>& sorted, double query) {
-    for (double v : sorted)
-        if (v >= query - 1e-9) return v;
-    return sorted.back();
+    if (sorted.empty()) return 0.0;
+    const auto at = std::lower_bound(sorted.begin(), sorted.end(), query - 1e-9);
+    return at == sorted.end() ? sorted.back() : *at;
+}
+
+void sortUnique(std::vector<double>& values) {
+    std::sort(values.begin(), values.end());
+    values.erase(std::unique(values.begin(), values.end()), values.end());
 }
 
 }  // namespace
@@ -91,10 +100,18 @@ std::optional<AutoMethodTable> AutoMethodTable::fromCsv(std::string_view text) {
             !parseNumber(field("uv_err_p95"), row.uvErrorP95) || !parseNumber(field("taps_per_pixel"), row.taps))
             return std::nullopt;
         row.heightMap = std::string(field("heightmap"));
+        table.angles_.push_back(row.angleDegrees);
+        table.scales_.push_back(row.heightScale);
         table.rows_.push_back(std::move(row));
     }
+    sortUnique(table.angles_);
+    sortUnique(table.scales_);
     return table;
 }
+
+double AutoMethodTable::measuredAngle(double angleDegrees) const { return nextMeasured(angles_, angleDegrees); }
+
+double AutoMethodTable::measuredScale(double heightScale) const { return nextMeasured(scales_, heightScale); }
 
 const AutoMethodTable& AutoMethodTable::builtIn() {
     static const AutoMethodTable table = [] {
@@ -109,17 +126,8 @@ const AutoMethodTable& AutoMethodTable::builtIn() {
 AutoChoice AutoMethodTable::choose(double angleDegrees, double heightScale, double maxError) const {
     AutoChoice best;
     if (rows_.empty()) return best;
-    std::vector<double> angles, scales;
-    for (const MeasuredConfig& r : rows_) {
-        angles.push_back(r.angleDegrees);
-        scales.push_back(r.heightScale);
-    }
-    for (std::vector<double>* v : {&angles, &scales}) {
-        std::sort(v->begin(), v->end());
-        v->erase(std::unique(v->begin(), v->end()), v->end());
-    }
-    const double angle = nextMeasured(angles, angleDegrees);
-    const double scale = nextMeasured(scales, heightScale);
+    const double angle = measuredAngle(angleDegrees);
+    const double scale = measuredScale(heightScale);
     // Worst height map per configuration at that angle and scale.
     std::map<std::pair<BumpMethod, int>, AutoChoice> configs;
     for (const MeasuredConfig& r : rows_) {
@@ -148,19 +156,29 @@ AutoChoice AutoMethodTable::choose(double angleDegrees, double heightScale, doub
     return haveFallback ? fallback : best;
 }
 
-double shapeViewAngleDegrees(const scene::Bounds& bounds, const glm::vec3& eye) {
-    if (bounds.empty()) return 89.0;
+double shapeViewAngleDegrees(const scene::ShapeInstance& shape, const glm::vec3& eye) {
+    constexpr double kUnknown = 89.0;
+    const scene::Bounds& bounds = shape.localBounds;
+    if (bounds.empty()) return kUnknown;
     const glm::vec3 extent = bounds.max - bounds.min;
     int smallest = 0;
     for (int axis = 1; axis < 3; ++axis)
         if (extent[axis] < extent[smallest]) smallest = axis;
     const float largest = std::max({extent.x, extent.y, extent.z});
-    if (!(extent[smallest] <= 0.05f * largest)) return 89.0;
-    const glm::vec3 toEye = eye - (bounds.min + bounds.max) * 0.5f;
-    const float length = glm::length(toEye);
-    if (!(length > 0.0f)) return 89.0;
-    const double cosine = std::abs(toEye[smallest]) / length;
-    return std::min(89.0, std::acos(std::clamp(cosine, 0.0, 1.0)) * 180.0 / 3.14159265358979323846);
+    if (!(extent[smallest] <= 0.05f * largest)) return kUnknown;
+    // A plane stays a plane under any affine transform; its normal maps by the inverse transpose.
+    const glm::dmat4 worldFromLocal(shape.worldFromLocal);
+    const glm::dmat3 linear(worldFromLocal);
+    if (!(std::abs(glm::determinant(linear)) > 1e-300)) return kUnknown;
+    glm::dvec3 localNormal(0.0);
+    localNormal[smallest] = 1.0;
+    const glm::dvec3 normal = glm::transpose(glm::inverse(linear)) * localNormal;
+    const glm::dvec3 center(worldFromLocal * glm::dvec4(glm::dvec3(bounds.min + bounds.max) * 0.5, 1.0));
+    const glm::dvec3 toEye = glm::dvec3(eye) - center;
+    const double lengths = glm::length(normal) * glm::length(toEye);
+    if (!(lengths > 0.0) || !std::isfinite(lengths)) return kUnknown;
+    const double cosine = std::abs(glm::dot(normal, toEye)) / lengths;
+    return std::min(kUnknown, glm::degrees(std::acos(std::clamp(cosine, 0.0, 1.0))));
 }
 
 }  // namespace bumpview::renderer

@@ -50,16 +50,31 @@ public:
     /// parallax-limited, steep, steep-shadow and relief at every measured step count.
     AutoChoice choose(double angleDegrees, double heightScale, double maxError) const;
 
+    /// The smallest measured view angle ≥ `angleDegrees`, else the largest measured (0 when empty).
+    double measuredAngle(double angleDegrees) const;
+    /// The smallest measured heightMapScale ≥ `heightScale`, else the largest measured (0 when empty).
+    double measuredScale(double heightScale) const;
+
     bool empty() const { return rows_.empty(); }
     const std::vector<MeasuredConfig>& rows() const { return rows_; }
 
 private:
     std::vector<MeasuredConfig> rows_;
+    std::vector<double> angles_;  ///< Measured angles, sorted, unique.
+    std::vector<double> scales_;  ///< Measured heightMapScale values, sorted, unique.
 };
 
-/// The angle (degrees, 0 = head-on) between the view from `eye` to the centre of `bounds` and
-/// the normal of a flat shape: the axis of the box's smallest extent, when it is at most 5 % of
-/// the largest. Other shapes face every way: 89 (the worst measured case).
-double shapeViewAngleDegrees(const scene::Bounds& bounds, const glm::vec3& eye);
+/// What auto mode gave one bump-mapped shape in a frame (Renderer::autoChoicesLastFrame()).
+struct AutoShapeChoice {
+    const scene::ShapeInstance* shape = nullptr;
+    double viewAngleDegrees = 0.0;  ///< shapeViewAngleDegrees() from the frame's camera.
+    AutoChoice choice;
+};
+
+/// The angle (degrees, 0 = head-on) between the view from `eye` (world space) to the centre of a
+/// flat shape and its normal: the axis of the smallest extent of its local bounds, when that is
+/// at most 5 % of the largest, taken to world space. Other shapes face every way: 89 (the worst
+/// measured case).
+double shapeViewAngleDegrees(const scene::ShapeInstance& shape, const glm::vec3& eye);
 
 }  // namespace bumpview::renderer

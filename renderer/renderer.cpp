@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -52,6 +54,7 @@ struct DrawItem {
     bool textureModulates = false;
     glm::vec4 baseColor{1.0f};
     bool fixedFunction = false;
+    bool autoSelect = false;  ///< Auto mode picks this shape's technique each frame.
     MultiTextureSetup multiTexture;  ///< Active for a MultiTexture shape (renderer/multitexture.h).
 };
 
@@ -72,10 +75,25 @@ struct Renderer::Impl {
     gl::VertexArray emptyVertexArray;  // for the attribute-less background triangle
     glm::quat lightRotation{1.0f, 0.0f, 0.0f, 0.0f};
     std::vector<EyeLight> eyeLights;
+    /// Auto mode: one technique per (method, layer scale) chosen so far, and the choice per
+    /// measured (angle, heightMapScale) cell; programs are cached by key as for any variant.
+    std::map<std::pair<BumpMethod, float>, std::unique_ptr<Technique>> autoTechniques;
+    std::map<std::pair<double, double>, AutoChoice> autoChoiceCache;
+    std::vector<AutoShapeChoice> autoChoices;
 
     Impl(core::DiagnosticSink& s, RendererOptions o) : sink{&s}, options{o}, programs{s} {
+        // Every auto candidate (AutoMethodTable::choose) needs what `normal` needs from the
+        // geometry (normals, tangents on the bump set), so shapes are prepared with it and
+        // switch technique per frame without touching their meshes.
+        if (options.autoMaxError) options.method = BumpMethod::Normal;
         technique = makeTechnique(options.method, options.technique);
     }
+
+    const AutoMethodTable& autoTable() const {
+        return options.autoTable != nullptr ? *options.autoTable : AutoMethodTable::builtIn();
+    }
+    Technique* autoTechnique(BumpMethod method, float layerScale);
+    void chooseAutoTechniques(const Camera& camera);
 
     std::vector<StageSource> stageSources(ProgramKind kind, const Technique* forTechnique) const {
         switch (kind) {
@@ -130,10 +148,14 @@ BumpMethod Renderer::method() const { return impl_->options.method; }
 bool Renderer::setMethod(BumpMethod method) {
     if (!isImplemented(method)) return false;
     impl_->options.method = method;
+    impl_->options.autoMaxError.reset();
+    impl_->autoChoices.clear();
     impl_->technique = makeTechnique(method, impl_->options.technique);
     if (impl_->world != nullptr) impl_->prepare();
     return true;
 }
+
+const std::vector<AutoShapeChoice>& Renderer::autoChoicesLastFrame() const { return impl_->autoChoices; }
 
 void Renderer::setLightRotation(const glm::quat& rotation) { impl_->lightRotation = rotation; }
 
@@ -152,6 +174,8 @@ void Renderer::setWorld(const scene::WorldView& world, const core::SourceManager
     impl_->cpuMeshes.clear();
     // A fresh technique: whatever it cached for the previous world's meshes goes.
     impl_->technique = makeTechnique(impl_->options.method, impl_->options.technique);
+    impl_->autoTechniques.clear();
+    impl_->autoChoices.clear();
     impl_->prepare();
 }
 
@@ -270,6 +294,7 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
             }
             item.technique = technique.get();
             item.fixedFunction = !technique->key(shape, key);
+            item.autoSelect = options.autoMaxError.has_value() && !item.fixedFunction;
         }
     }
     statistics.uploadSeconds += secondsSince(uploadStart);
@@ -293,6 +318,43 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     item.key = key;
     if (!item.fixedFunction) item.program = program(key, item.technique);
     return item;
+}
+
+Technique* Renderer::Impl::autoTechnique(BumpMethod method, float layerScale) {
+    std::unique_ptr<Technique>& slot = autoTechniques[{method, layerScale}];
+    if (slot == nullptr) {
+        TechniqueOptions techniqueOptions = options.technique;
+        techniqueOptions.layerScale = layerScale;
+        slot = makeTechnique(method, techniqueOptions);
+    }
+    return slot.get();
+}
+
+void Renderer::Impl::chooseAutoTechniques(const Camera& camera) {
+    autoChoices.clear();
+    const AutoMethodTable& table = autoTable();
+    for (DrawItem& item : items) {
+        if (!item.autoSelect) continue;
+        const scene::ShapeInstance& shape = *item.shape;
+        const double angle = shapeViewAngleDegrees(shape, camera.position);
+        const std::pair<double, double> cell{table.measuredAngle(angle), table.measuredScale(shape.bump.heightScale)};
+        auto cached = autoChoiceCache.find(cell);
+        if (cached == autoChoiceCache.end())
+            cached = autoChoiceCache.emplace(cell, table.choose(cell.first, cell.second, *options.autoMaxError)).first;
+        const AutoChoice& choice = cached->second;
+        autoChoices.push_back({&shape, angle, choice});
+        // An empty table chooses `normal` at layer scale 1: the technique the shape was prepared with.
+        Technique* chosen =
+            choice.method == BumpMethod::Normal ? technique.get() : autoTechnique(choice.method, choice.layerScale);
+        if (chosen == nullptr || chosen == item.technique) continue;
+        ShaderKey key = item.key;
+        key.bump = chosen->method();
+        key.techniqueBits = 0;
+        chosen->key(shape, key);
+        item.technique = chosen;
+        item.key = key;
+        item.program = program(key, chosen);
+    }
 }
 
 void Renderer::Impl::computeEyeLights(const DrawItem& item, const glm::dmat4& eyeFromWorld,
@@ -506,6 +568,7 @@ void Renderer::drawFrame(const Camera& camera) {
     glDisable(GL_BLEND);
     if (impl.world == nullptr) return;
     if (impl.world->background) impl.drawBackground(camera);
+    if (impl.options.autoMaxError) impl.chooseAutoTechniques(camera);
 
     const glm::dmat4 eyeFromWorld = camera.eyeFromWorldPrecise();
     const glm::mat4 clipFromEye = camera.clipFromEye();

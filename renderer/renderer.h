@@ -1,10 +1,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/fwd.h"
+#include "renderer/auto_method.h"
 #include "renderer/camera.h"
 #include "renderer/shader_key.h"
 #include "renderer/statistics.h"
@@ -25,6 +28,14 @@ struct RendererOptions {
     /// colour: (u', v', shadow factor of light 0 or −1 where its bumpShadow hook did not run, 1).
     /// Read it from an Rgba32F target. spec/tradeoff.md "Debug output".
     bool outputShiftedUV = false;
+    /// `--method auto`: when set, every bump-mapped shape gets, each frame, the cheapest measured
+    /// configuration whose uv error (texels, 95th percentile) at its view angle and
+    /// heightMapScale stays at or under this bound (AutoMethodTable::choose, spec/tradeoff.md
+    /// "Auto"); `method` and `technique.layerScale` are then ignored for bump-mapped shapes.
+    /// Expects: > 0.
+    std::optional<double> autoMaxError;
+    /// The table auto mode chooses from; nullptr = AutoMethodTable::builtIn(). Must outlive the renderer.
+    const AutoMethodTable* autoTable = nullptr;
 };
 
 /// Draws a scene::WorldView with the X3D lighting model (spec/rendering.md) into
@@ -47,11 +58,15 @@ public:
     /// programs compiled for the variants used. `sources` resolves texture URLs
     /// relative to the file that contains each texture node.
     void setWorld(const scene::WorldView& world, const core::SourceManager& sources);
-    /// Changes the bump technique; shapes are prepared again (cached meshes and
-    /// textures are reused). Returns false, changing nothing, when the method is not
-    /// implemented (isImplemented()).
+    /// Changes the bump technique and leaves auto mode; shapes are prepared again (cached
+    /// meshes and textures are reused). Returns false, changing nothing, when the method is
+    /// not implemented (isImplemented()).
     bool setMethod(BumpMethod method);
+    /// The global technique (in auto mode: the one shapes start with before their first frame).
     BumpMethod method() const;
+    /// Auto mode (RendererOptions::autoMaxError): each bump-mapped shape's choice in the last
+    /// frame, in the world's shape order. Empty outside auto mode.
+    const std::vector<AutoShapeChoice>& autoChoicesLastFrame() const;
     /// Rotates every light (directions, and locations about the world's centre) and the
     /// headlight by `rotation` (world space); for interactive light moving.
     void setLightRotation(const glm::quat& rotation);

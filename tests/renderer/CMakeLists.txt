@@ -25,6 +25,13 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
       stability_gltest.cpp
     LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
     LABELS gl)
+  # `--method auto`: per-shape, per-frame choice from the measured table (spec/tradeoff.md "Auto").
+  bumpview_add_test(renderer_auto_method_gltests
+    SOURCES
+      gl_test_context.cpp
+      auto_method_gltest.cpp
+    LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
+    LABELS gl)
   # The fixed-function techniques (emboss, dot3, dot3-cubemap) and displace: goldens in tests/data/techniques_ff.
   bumpview_add_test(renderer_fixed_technique_gltests
     SOURCES
