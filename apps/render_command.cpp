@@ -149,34 +149,29 @@ void addRenderCommand(CLI::App& app) {
         rendererOptions.method = *method;
         rendererOptions.technique.embossVariant = *embossVariant;
         rendererOptions.flipGreen = options->flipGreen;
+        // Auto: the renderer picks per shape and frame (spec/tradeoff.md "Auto").
+        if (automatic) rendererOptions.autoMaxError = options->maxError;
         const renderer::Camera camera = renderer::initialCamera(world, viewpointIndex, width, height);
-        if (automatic) {
-            // Per shape: the cheapest measured configuration under --max-error at its view angle and
-            // heightMapScale (spec/tradeoff.md "Auto"). The renderer runs one technique per frame, so the
-            // frame uses the most expensive shape's choice, which keeps every shape under the bound.
-            const renderer::AutoMethodTable& table = renderer::AutoMethodTable::builtIn();
-            std::optional<renderer::AutoChoice> frameChoice;
-            for (const scene::ShapeInstance& shape : world.shapes) {
-                if (shape.bump.source == scene::NormalMapSource::None) continue;
-                const double angle = renderer::shapeViewAngleDegrees(shape.worldBounds, camera.position);
-                const renderer::AutoChoice choice = table.choose(angle, shape.bump.heightScale, options->maxError);
-                std::cerr << "bumpview render: note: auto: shape at " << angle << "° with heightMapScale "
-                          << shape.bump.heightScale << ": " << renderer::bumpMethodName(choice.method)
-                          << (choice.steps ? "/" + std::to_string(choice.steps) : "") << ", uv error p95 "
-                          << choice.expectedError << " texels, " << choice.taps << " taps"
-                          << (choice.withinBound ? "" : " (nothing measured meets --max-error: most accurate)")
-                          << '\n';
-                if (!frameChoice || choice.taps > frameChoice->taps) frameChoice = choice;
-            }
-            if (frameChoice) {
-                rendererOptions.method = frameChoice->method;
-                rendererOptions.technique.layerScale = frameChoice->layerScale;
-            }
-        }
         progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
         const renderer::OffscreenRender render =
             renderer::renderWorldOffscreen(world, sources, camera, rendererOptions, options->frames, diagnostics);
         const renderer::Statistics& statistics = render.statistics;
+        nlohmann::json autoChoices = nlohmann::json::array();
+        for (const renderer::AutoShapeChoice& shape : render.autoChoices) {
+            const renderer::AutoChoice& choice = shape.choice;
+            std::cerr << "bumpview render: note: auto: shape at " << shape.viewAngleDegrees << "° with heightMapScale "
+                      << shape.shape->bump.heightScale << ": " << renderer::bumpMethodName(choice.method)
+                      << (choice.steps ? "/" + std::to_string(choice.steps) : "") << ", uv error p95 "
+                      << choice.expectedError << " texels, " << choice.taps << " taps"
+                      << (choice.withinBound ? "" : " (nothing measured meets --max-error: most accurate)") << '\n';
+            autoChoices.push_back({{"view_angle_deg", shape.viewAngleDegrees},
+                                   {"height_scale", shape.shape->bump.heightScale},
+                                   {"method", renderer::bumpMethodName(choice.method)},
+                                   {"steps", choice.steps},
+                                   {"expected_uv_err_p95", choice.expectedError},
+                                   {"taps", choice.taps},
+                                   {"within_bound", choice.withinBound}});
+        }
         failed = failed || diagnostics.hasErrors();
         printDiagnostics();
 
@@ -195,7 +190,9 @@ void addRenderCommand(CLI::App& app) {
             const nlohmann::json json = {
                 {"world", options->world},
                 {"method", options->method},
-                {"method_used", renderer::bumpMethodName(render.methodUsed)},
+                {"method_used",
+                 automatic ? std::string("per shape") : std::string(renderer::bumpMethodName(render.methodUsed))},
+                {"auto_choices", autoChoices},
                 {"size", {width, height}},
                 {"gl_renderer", info.renderer},
                 {"times_ms",

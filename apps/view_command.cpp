@@ -58,6 +58,7 @@ void addViewCommand(CLI::App& app) {
         std::string size = "1024x768";
         std::string viewpoint;
         std::string method = "none";
+        double maxError = 1.0;
         int frames = 0;
         std::string screenshot;
         bool flipGreen = false;
@@ -67,7 +68,12 @@ void addViewCommand(CLI::App& app) {
     command->add_option("WORLD", options->world, "world file")->required()->check(CLI::ExistingFile);
     command->add_option("--size", options->size, "window size WxH")->capture_default_str();
     command->add_option("--viewpoint", options->viewpoint, "start viewpoint: 0-based index, description or DEF name");
-    command->add_option("--method", options->method, "bump-mapping technique (M cycles)")->capture_default_str();
+    command->add_option("--method", options->method, "bump-mapping technique, or auto (M cycles)")
+        ->capture_default_str();
+    command->add_option("--max-error", options->maxError,
+                        "with --method auto: largest uv error (texels, 95th percentile) of the measured table")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     command->add_option("--frames", options->frames, "close after this many frames (0: run until closed)")
         ->check(CLI::Range(0, 100000000));
     command->add_flag("--flip-green", options->flipGreen,
@@ -78,7 +84,9 @@ void addViewCommand(CLI::App& app) {
         if (std::sscanf(options->size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0 ||
             width > 16384 || height > 16384)
             throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + options->size + "'");
-        const std::optional<renderer::BumpMethod> requested = renderer::bumpMethodFromName(options->method);
+        const bool automatic = options->method == "auto";
+        const std::optional<renderer::BumpMethod> requested =
+            automatic ? renderer::BumpMethod::Normal : renderer::bumpMethodFromName(options->method);
         if (!requested) throw CLI::ValidationError("--method", "unknown method '" + options->method + "'");
         if (!renderer::isImplemented(*requested))
             throw CLI::ValidationError("--method", "method '" + options->method + "' is not implemented yet");
@@ -119,6 +127,8 @@ void addViewCommand(CLI::App& app) {
             renderer::RendererOptions rendererOptions;
             rendererOptions.method = *requested;
             rendererOptions.flipGreen = options->flipGreen;
+            // Auto: the renderer picks per shape and frame from the view (spec/tradeoff.md "Auto"); M leaves it.
+            if (automatic) rendererOptions.autoMaxError = options->maxError;
             renderer::Renderer renderer(diagnostics, rendererOptions);
             progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
             renderer.setWorld(world, sources);
@@ -245,15 +255,18 @@ void addViewCommand(CLI::App& app) {
                                                  std::to_string(world.viewpoints.size());
                     const std::string mode =
                         navigator.mode() == renderer::Navigator::Mode::Examine ? "Examine" : "Walk";
+                    const std::string method = renderer.autoChoicesLastFrame().empty()
+                                                   ? std::string(renderer::bumpMethodName(renderer.method()))
+                                                   : "auto per shape";
                     // A font problem is reported once, not every half second.
                     const imaging::Image panel = imaging::textPanel(
-                        {"method: " + std::string(renderer::bumpMethodName(renderer.method())) + "  (M: next)",
+                        {"method: " + method + "  (M: next)",
                          mode + ", " + viewpointName, timing},
                         {}, overlayFontFailed ? nullptr : &diagnostics);
                     overlayFontFailed = overlayFontFailed || panel.empty();
                     overlay.setImage(panel);
                     window->setTitle("bumpview — " + options->world + " — " +
-                                     std::string(renderer::bumpMethodName(renderer.method())) + " — " + timing);
+                                     method + " — " + timing);
                     printDiagnostics();
                     frameMsSum = 0.0;
                     framesSummed = 0;

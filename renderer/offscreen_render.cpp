@@ -72,6 +72,7 @@ OffscreenRender renderWorldOffscreen(const scene::WorldView& world, const core::
         result.covered = coverage(target, result.rgba);
         result.statistics = renderer.statistics();
         result.methodUsed = renderer.method();
+        result.autoChoices = renderer.autoChoicesLastFrame();
     }
     const std::string glErrors = takeGlErrors();
     if (!glErrors.empty()) sink.error({}, "OpenGL reported errors while rendering: " + glErrors);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/fwd.h"
+#include "renderer/auto_method.h"
 #include "renderer/camera.h"
 #include "renderer/renderer.h"
 #include "renderer/statistics.h"
@@ -21,6 +22,8 @@ struct OffscreenRender {
     std::vector<std::uint8_t> covered;
     Statistics statistics;
     BumpMethod methodUsed = BumpMethod::None;
+    /// With RendererOptions::autoMaxError: each bump-mapped shape's choice in the last frame.
+    std::vector<AutoShapeChoice> autoChoices;
     double prepareMilliseconds = 0.0;       ///< Renderer::setWorld: meshes, uploads, programs.
     std::vector<double> frameMilliseconds;  ///< Per frame: drawFrame + glFinish, in drawing order.
     /// Largest Statistics::bufferUploadsLastFrame over the frames after the first (0 with one frame).
