@@ -1,11 +1,31 @@
 #include "parser/mapped_file.h"
 
+#include <cerrno>
+
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace bumpview::parser {
+
+namespace {
+
+// Reads up to `size` bytes; a file that shrank since fstat gives its shorter text. False on a
+// read error.
+bool readAll(int fd, char* data, std::size_t size, std::size_t& done) {
+    done = 0;
+    while (done < size) {
+        const ssize_t n = ::read(fd, data + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return false;
+        if (n == 0) break;
+        done += static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+}  // namespace
 
 std::shared_ptr<MappedFile> MappedFile::open(const std::string& path) {
     // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
@@ -19,22 +39,31 @@ std::shared_ptr<MappedFile> MappedFile::open(const std::string& path) {
     const auto size = static_cast<std::size_t>(info.st_size);
     if (size == 0) {
         ::close(fd);
-        return std::shared_ptr<MappedFile>{new MappedFile{nullptr, 0}};
+        return std::shared_ptr<MappedFile>{new MappedFile{nullptr, 0, nullptr}};
+    }
+    if (size <= kMaxReadBytes) {
+        auto owned = std::make_unique_for_overwrite<char[]>(size);
+        std::size_t done = 0;
+        const bool ok = readAll(fd, owned.get(), size, done);
+        ::close(fd);
+        if (!ok) return nullptr;
+        const char* data = owned.get();
+        return std::shared_ptr<MappedFile>{new MappedFile{data, done, std::move(owned)}};
     }
     void* data = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
     ::close(fd);  // the mapping keeps the file referenced
     if (data == MAP_FAILED) return nullptr;
     ::madvise(data, size, MADV_SEQUENTIAL);
-    return std::shared_ptr<MappedFile>{new MappedFile{static_cast<const char*>(data), size}};
+    return std::shared_ptr<MappedFile>{new MappedFile{static_cast<const char*>(data), size, nullptr}};
 }
 
 MappedFile::~MappedFile() {
-    if (data_ != nullptr) ::munmap(const_cast<char*>(data_), size_);
+    if (mapped()) ::munmap(const_cast<char*>(data_), size_);
 }
 
 void MappedFile::releaseBefore(std::size_t offset) const {
     static const auto kPage = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-    if (data_ == nullptr) return;
+    if (!mapped()) return;
     const std::size_t length = offset >= size_ ? size_ : offset / kPage * kPage;
     // A private, never-written file mapping: dropped pages are re-read from the file (madvise(2)).
     if (length > 0) ::madvise(const_cast<char*>(data_), length, MADV_DONTNEED);

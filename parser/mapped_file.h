@@ -7,26 +7,37 @@
 
 namespace bumpview::parser {
 
-/// A regular file mapped read-only into memory: the parser reads the page cache directly
-/// instead of zero-filling and copying the file into a buffer. Internal to the parser module.
+/// The bytes of a regular file, read-only. Files up to kMaxReadBytes are read into memory, so
+/// the text is a snapshot that another program truncating or rewriting the file cannot change;
+/// larger ones are mapped (the parser reads the page cache in place, and parsed pages stop being
+/// resident). A mapped file truncated by another program while it is loaded raises SIGBUS on
+/// the next read of the lost pages (spec/limits.md, "files read"). Internal to the parser module.
 class MappedFile {
 public:
-    /// Maps `path`; nullptr when it is not a regular file (directories and FIFOs are refused)
-    /// or cannot be opened or mapped. An empty file gives an empty text.
+    /// Files at most this large are read, not mapped.
+    static constexpr std::size_t kMaxReadBytes = std::size_t{64} << 20;
+
+    /// Opens `path`; nullptr when it is not a regular file (directories and FIFOs are refused)
+    /// or cannot be opened, read or mapped. An empty file gives an empty text.
     static std::shared_ptr<MappedFile> open(const std::string& path);
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;
     ~MappedFile();
 
     std::string_view text() const { return {data_, size_}; }
-    /// Drops this process's resident pages that lie wholly before `offset`, so a parsed file
-    /// stops counting against memory; reading them again faults them back in from the file.
+    /// Whether the text is a mapping of the file (larger than kMaxReadBytes) rather than a copy.
+    bool mapped() const { return owned_ == nullptr && data_ != nullptr; }
+    /// Drops this process's resident pages of a mapping that lie wholly before `offset`, so a
+    /// parsed file stops counting against memory; reading them again faults them back in from
+    /// the file. Nothing happens for a file that was read.
     void releaseBefore(std::size_t offset) const;
 
 private:
-    MappedFile(const char* data, std::size_t size) : data_{data}, size_{size} {}
+    MappedFile(const char* data, std::size_t size, std::unique_ptr<char[]> owned)
+        : data_{data}, size_{size}, owned_{std::move(owned)} {}
     const char* data_;
     std::size_t size_;
+    std::unique_ptr<char[]> owned_;  ///< The text, when read rather than mapped.
 };
 
 }  // namespace bumpview::parser

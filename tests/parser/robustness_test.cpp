@@ -2,6 +2,12 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "parser/mapped_file.h"
 #include "tests/parser/parser_test_util.h"
 
 namespace bumpview::parser::test {
@@ -129,6 +135,23 @@ TEST(Robustness, GzipBombStopsAtTheLimit) {
     options.maxDecompressedBytes = 1u << 20;
     EXPECT_EQ(loadText(compressed, options)->text(),
               "<in>:1:1: error: decompressed size exceeds the limit of 1048576 bytes");
+}
+
+// Another program truncating a loaded file (an editor saving over it) must not change the
+// loaded text: diagnostics formatted afterwards still read it, where a mapping would SIGBUS.
+TEST(Robustness, FileTruncatedAfterLoadingKeepsItsText) {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("bumpview-truncated-" + std::to_string(::getpid()) + ".wrl");
+    std::string text = "#VRML V2.0 utf8\n";
+    for (int i = 0; i < 4000; ++i) text += "Group { }  # padding\n";
+    text += "Sphere { radius NaN }\n";
+    std::ofstream{path, std::ios::binary} << text;
+    ASSERT_LE(text.size(), MappedFile::kMaxReadBytes);
+    const auto loaded = loadPath(path.string());
+    std::filesystem::resize_file(path, 0);
+    EXPECT_EQ(loaded->text(), path.string() + ":4002:17: error: non-finite number 'NaN' in field 'radius' (SFFloat)");
+    EXPECT_EQ(loaded->sources.file(1).text(), text);
+    std::filesystem::remove(path);
 }
 
 TEST(Robustness, SelfIncludingInlineStopsWithAWarning) {
