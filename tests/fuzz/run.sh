@@ -16,6 +16,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 name=$(basename "$fuzzer")
 corpus_dir=${BUMPVIEW_CORPUS_DIR:-}
+# OpenImageIO's own leak (tests/lsan.supp) would otherwise end image_fuzzer on a corrupt PNG.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$repo/tests/lsan.supp}
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/bumpview-fuzz-$name.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -49,6 +51,8 @@ case $name in
       [[ -f $f ]] && gzip -9 -c "$f" >"$seeds/gz_$(basename "$f").gz"
     done ;;
   image_fuzzer)
+    # Full malloc stacks, so the OpenImageIO suppression matches through libstdc++ frames.
+    export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0
     copy_matching 65536 -name '*.png' -o -name '*.jpg' -o -name '*.gif' ;;
   normalmap_fuzzer) ;;
   load_mesh_fuzzer)
@@ -72,7 +76,7 @@ pid=$!
 ticks=$(getconf CLK_TCK)
 while kill -0 "$pid" 2>/dev/null; do
   sleep 5
-  read -r -a stat <"/proc/$pid/stat" 2>/dev/null || break
+  read -r -a stat 2>/dev/null <"/proc/$pid/stat" || break
   # Fields 14 and 15 of /proc/PID/stat: user and system time in clock ticks.
   if (((stat[13] + stat[14]) / ticks >= cpu_limit)); then
     kill -INT "$pid"

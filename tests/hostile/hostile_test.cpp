@@ -24,6 +24,7 @@
 #include "imaging/image_io.h"
 #include "parser/load.h"
 #include "scene/world_view.h"
+#include "tests/parser/parser_test_util.h"
 
 namespace bumpview {
 namespace {
@@ -58,20 +59,6 @@ std::vector<Case> readCases() {
                          columns[7]});
     }
     return cases;
-}
-
-std::string gzipped(const std::string& text) {
-    z_stream stream{};
-    deflateInit2(&stream, 9, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY);
-    std::string out(deflateBound(&stream, static_cast<uLong>(text.size())), '\0');
-    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
-    stream.avail_in = static_cast<uInt>(text.size());
-    stream.next_out = reinterpret_cast<Bytef*>(out.data());
-    stream.avail_out = static_cast<uInt>(out.size());
-    deflate(&stream, Z_FINISH);
-    out.resize(stream.total_out);
-    deflateEnd(&stream);
-    return out;
 }
 
 // Deterministic bytes (a 32-bit LCG), so a failure reproduces.
@@ -117,31 +104,27 @@ std::string png(std::uint32_t width, std::uint32_t height, std::uint32_t rows, i
            pngChunk("IEND", "");
 }
 
+// `inner` inside n levels of open ... close.
+std::string nested(const std::string& open, const std::string& inner, const std::string& close, std::size_t n) {
+    std::string text;
+    for (std::size_t i = 0; i < n; ++i) text += open;
+    text += inner;
+    for (std::size_t i = 0; i < n; ++i) text += close;
+    return text;
+}
+
 // "gen:<what>:<n>" inputs; returns the file's extension and text.
 std::pair<std::string, std::string> generate(const std::string& what, std::size_t n) {
     const std::string header = "#VRML V2.0 utf8\n";
     std::string text;
-    if (what == "nested_groups") {
-        text = header;
-        for (std::size_t i = 0; i < n; ++i) text += "Group { children [\n";
-        text += "Shape { geometry Box { } }\n";
-        for (std::size_t i = 0; i < n; ++i) text += "] }\n";
-        return {".wrl", text};
-    }
-    if (what == "nested_groups_xml") {
-        text = "<X3D><Scene>\n";
-        for (std::size_t i = 0; i < n; ++i) text += "<Group>\n";
-        text += "<Shape><Box/></Shape>\n";
-        for (std::size_t i = 0; i < n; ++i) text += "</Group>\n";
-        return {".x3d", text + "</Scene></X3D>\n"};
-    }
-    if (what == "nested_transforms") {
-        text = header;
-        for (std::size_t i = 0; i < n; ++i) text += "Transform { translation 0 0.01 0 children [\n";
-        text += "Shape { geometry Box { } }\n";
-        for (std::size_t i = 0; i < n; ++i) text += "] }\n";
-        return {".wrl", text};
-    }
+    if (what == "nested_groups")
+        return {".wrl", header + nested("Group { children [\n", "Shape { geometry Box { } }\n", "] }\n", n)};
+    if (what == "nested_groups_xml")
+        return {".x3d", "<X3D><Scene>\n" + nested("<Group>\n", "<Shape><Box/></Shape>\n", "</Group>\n", n) +
+                            "</Scene></X3D>\n"};
+    if (what == "nested_transforms")
+        return {".wrl", header + nested("Transform { translation 0 0.01 0 children [\n", "Shape { geometry Box { } }\n",
+                                        "] }\n", n)};
     if (what == "proto_doubling") {
         // Level i instantiates level i-1 twice: 2^n Boxes if nothing stopped it.
         text = header + "PROTO P0 [ ] { Shape { geometry Box { } } }\n";
@@ -160,9 +143,9 @@ std::pair<std::string, std::string> generate(const std::string& what, std::size_
                     std::to_string(i - 1) + " ] }\n";
         return {".wrl", text};
     }
-    if (what == "gzip_spaces") return {".wrl.gz", gzipped(header + std::string(n << 20, ' '))};
+    if (what == "gzip_spaces") return {".wrl.gz", parser::test::gzipped(header + std::string(n << 20, ' '))};
     if (what == "gzip_truncated") {
-        const std::string whole = gzipped(header + "Shape { geometry Box { } }\n");
+        const std::string whole = parser::test::gzipped(header + "Shape { geometry Box { } }\n");
         return {".wrl.gz", whole.substr(0, whole.size() - n)};
     }
     if (what == "garbage") return {".wrl", garbage(n)};

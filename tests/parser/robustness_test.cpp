@@ -1,7 +1,5 @@
 // Hostile input: depth, truncation at every byte, gzip damage, Inline cycles.
 #include <gtest/gtest.h>
-#include <zlib.h>
-
 #include <filesystem>
 #include <fstream>
 
@@ -42,20 +40,6 @@ constexpr const char* kSmallXml = R"(<?xml version="1.0"?>
 <ROUTE fromNode="T" fromField="translation_changed" toNode="T" toField="set_translation"/>
 </Scene></X3D>
 )";
-
-std::string gzipped(std::string_view text) {
-    z_stream stream{};
-    deflateInit2(&stream, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-    std::string out(deflateBound(&stream, static_cast<uLong>(text.size())) + 32, '\0');
-    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
-    stream.avail_in = static_cast<uInt>(text.size());
-    stream.next_out = reinterpret_cast<Bytef*>(out.data());
-    stream.avail_out = static_cast<uInt>(out.size());
-    deflate(&stream, Z_FINISH);
-    out.resize(stream.total_out);
-    deflateEnd(&stream);
-    return out;
-}
 
 TEST(Robustness, SmallWorldsLoadCleanly) {
     EXPECT_EQ(loadText(kSmallWorld)->text(), "");
