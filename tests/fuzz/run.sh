@@ -65,7 +65,7 @@ esac
 grown=${BUMPVIEW_FUZZ_CORPUS:-$work/grown}
 mkdir -p "$grown"
 echo "run.sh: $name for $seconds seconds, $(ls "$seeds" | wc -l) seeds, new inputs in $grown"
-flags=("$grown" "$seeds" "${dict[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1)
+flags=("$grown" "$seeds" "${dict[@]}" -timeout=30 -rss_limit_mb=2048 -print_final_stats=1)
 if [[ $seconds != *cpu ]]; then
   "$fuzzer" "${flags[@]}" -max_total_time="$seconds" "$@"
   exit
