@@ -1,7 +1,11 @@
 // Hostile input: depth, truncation at every byte, gzip damage, Inline cycles.
 #include <gtest/gtest.h>
-#include <zlib.h>
+#include <filesystem>
+#include <fstream>
 
+#include <unistd.h>
+
+#include "parser/mapped_file.h"
 #include "tests/parser/parser_test_util.h"
 
 namespace bumpview::parser::test {
@@ -36,20 +40,6 @@ constexpr const char* kSmallXml = R"(<?xml version="1.0"?>
 <ROUTE fromNode="T" fromField="translation_changed" toNode="T" toField="set_translation"/>
 </Scene></X3D>
 )";
-
-std::string gzipped(std::string_view text) {
-    z_stream stream{};
-    deflateInit2(&stream, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-    std::string out(deflateBound(&stream, static_cast<uLong>(text.size())) + 32, '\0');
-    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
-    stream.avail_in = static_cast<uInt>(text.size());
-    stream.next_out = reinterpret_cast<Bytef*>(out.data());
-    stream.avail_out = static_cast<uInt>(out.size());
-    deflate(&stream, Z_FINISH);
-    out.resize(stream.total_out);
-    deflateEnd(&stream);
-    return out;
-}
 
 TEST(Robustness, SmallWorldsLoadCleanly) {
     EXPECT_EQ(loadText(kSmallWorld)->text(), "");
@@ -129,6 +119,23 @@ TEST(Robustness, GzipBombStopsAtTheLimit) {
     options.maxDecompressedBytes = 1u << 20;
     EXPECT_EQ(loadText(compressed, options)->text(),
               "<in>:1:1: error: decompressed size exceeds the limit of 1048576 bytes");
+}
+
+// Another program truncating a loaded file (an editor saving over it) must not change the
+// loaded text: diagnostics formatted afterwards still read it, where a mapping would SIGBUS.
+TEST(Robustness, FileTruncatedAfterLoadingKeepsItsText) {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("bumpview-truncated-" + std::to_string(::getpid()) + ".wrl");
+    std::string text = "#VRML V2.0 utf8\n";
+    for (int i = 0; i < 4000; ++i) text += "Group { }  # padding\n";
+    text += "Sphere { radius NaN }\n";
+    std::ofstream{path, std::ios::binary} << text;
+    ASSERT_LE(text.size(), MappedFile::kMaxReadBytes);
+    const auto loaded = loadPath(path.string());
+    std::filesystem::resize_file(path, 0);
+    EXPECT_EQ(loaded->text(), path.string() + ":4002:17: error: non-finite number 'NaN' in field 'radius' (SFFloat)");
+    EXPECT_EQ(loaded->sources.file(1).text(), text);
+    std::filesystem::remove(path);
 }
 
 TEST(Robustness, SelfIncludingInlineStopsWithAWarning) {
