@@ -7,6 +7,8 @@
 #include <type_traits>
 
 #include "core/assert.h"
+#include "parser/array_memory.h"
+#include "parser/decimal.h"
 
 namespace bumpview::parser {
 
@@ -41,6 +43,17 @@ void ValueParser::expected(std::string_view what) {
 
 bool ValueParser::readFloat(float& out) {
     lexer_.skipSpace();
+    const char* p = lexer_.position();
+    const char* end = lexer_.end();
+    if (p < end && *p == '+') ++p;
+    if (const char* next = parseShortDecimal(p, end, out); next != nullptr) {
+        lexer_.setPosition(next);
+        return true;
+    }
+    return readFloatFromChars(out);
+}
+
+bool ValueParser::readFloatFromChars(float& out) {
     const char* start = lexer_.position();
     const char* end = lexer_.end();
     const char* p = start;
@@ -83,6 +96,17 @@ bool ValueParser::readFloat(float& out) {
 
 bool ValueParser::readDouble(double& out) {
     lexer_.skipSpace();
+    const char* p = lexer_.position();
+    const char* end = lexer_.end();
+    if (p < end && *p == '+') ++p;
+    if (const char* next = parseShortDecimal(p, end, out); next != nullptr) {
+        lexer_.setPosition(next);
+        return true;
+    }
+    return readDoubleFromChars(out);
+}
+
+bool ValueParser::readDoubleFromChars(double& out) {
     const char* start = lexer_.position();
     const char* end = lexer_.end();
     const char* p = start;
@@ -165,8 +189,9 @@ bool ValueParser::readInt32(std::int32_t& out) {
         if (negative) ++p;
         const char* digits = p;
         std::uint64_t v = 0;
-        while (p < end && p - digits < 10 && static_cast<unsigned>(*p - '0') < 10u) v = v * 10 + unsigned(*p++ - '0');
-        if (p > digits && (p == end || Lexer::isDelimiter(*p)) && (digits[0] != '0' || p - digits == 1)) {
+        p = detail::readDigits(p, end, v);
+        if (p > digits && p - digits <= 10 && (p == end || Lexer::isDelimiter(*p)) &&
+            (digits[0] != '0' || p - digits == 1)) {
             const std::int64_t s = negative ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v);
             if (s >= std::numeric_limits<std::int32_t>::min() && s <= std::numeric_limits<std::int32_t>::max()) {
                 out = static_cast<std::int32_t>(s);
@@ -372,6 +397,7 @@ bool ValueParser::readMulti(std::vector<T>& out) {
                 const auto perValue = static_cast<double>(here - first) / 64.0;
                 const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
                 out.reserve(64 + estimate + estimate / 32 + 16);
+                if constexpr (!std::is_same_v<T, bool>) adviseHugePages(out.data(), out.capacity() * sizeof(T));
             }
         }
     }

@@ -39,6 +39,8 @@ public:
     bool readString(std::string& out);
 
 private:
+    bool readFloatFromChars(float& out);
+    bool readDoubleFromChars(double& out);
     template <class T>
     bool readValue(T& out);
     template <class T>
