@@ -1,6 +1,7 @@
 add_library(bumpview_core
   assert.cpp
   diagnostics.cpp
+  huge_pages.cpp
   source_file.cpp
 )
 add_library(bumpview::core ALIAS bumpview_core)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <new>
 
+#include "core/huge_pages.h"
+
 namespace bumpview::nodes {
 
 Scene::~Scene() {
@@ -14,10 +16,12 @@ Scene::~Scene() {
 
 Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
     if (blocks_.empty() || blocks_.back().used == blocks_.back().capacity) {
-        const std::size_t capacity = blocks_.empty() ? 16 : std::min<std::size_t>(blocks_.back().capacity * 2, 4096);
+        const std::size_t capacity = blocks_.empty() ? 16 : std::min<std::size_t>(blocks_.back().capacity * 2, 65536);
         // operator new[] aligns to __STDCPP_DEFAULT_NEW_ALIGNMENT__, enough for Node.
         static_assert(alignof(Node) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
         blocks_.push_back({std::make_unique_for_overwrite<std::byte[]>(capacity * sizeof(Node)), capacity, 0});
+        // Faulting fresh node memory in 4 KiB pages was most of the time of a 100k-node world.
+        core::adviseHugePages(blocks_.back().bytes.get(), capacity * sizeof(Node));
     }
     NodeBlock& block = blocks_.back();
     Node* node = ::new (block.bytes.get() + block.used * sizeof(Node)) Node{type, loc};

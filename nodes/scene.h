@@ -117,7 +117,7 @@ public:
     void setUrl(std::string url) { url_ = std::move(url); }
 
 private:
-    /// Nodes live in blocks that double in size (16 up to 4096 nodes), so a big world costs
+    /// Nodes live in blocks that double in size (16 up to 65536 nodes), so a big world costs
     /// a few allocations instead of one per few nodes; they never move.
     struct NodeBlock {
         std::unique_ptr<std::byte[]> bytes;

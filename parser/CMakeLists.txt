@@ -3,7 +3,6 @@ find_package(pugixml REQUIRED)
 
 add_library(bumpview_parser
   classic_parser.cpp
-  array_memory.cpp
   classic_writer.cpp
   gzip.cpp
   lexer.cpp

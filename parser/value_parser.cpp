@@ -7,7 +7,7 @@
 #include <type_traits>
 
 #include "core/assert.h"
-#include "parser/array_memory.h"
+#include "core/huge_pages.h"
 #include "parser/decimal.h"
 
 namespace bumpview::parser {
@@ -397,7 +397,7 @@ bool ValueParser::readMulti(std::vector<T>& out) {
                 const auto perValue = static_cast<double>(here - first) / 64.0;
                 const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
                 out.reserve(64 + estimate + estimate / 32 + 16);
-                if constexpr (!std::is_same_v<T, bool>) adviseHugePages(out.data(), out.capacity() * sizeof(T));
+                if constexpr (!std::is_same_v<T, bool>) core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
             }
         }
     }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <type_traits>
 
 #include "parser/decimal.h"
 
@@ -24,9 +25,8 @@ bool matchesFromChars(const std::string& text) {
     const auto [ptr, ec] = std::from_chars(text.data(), end, exact);
     EXPECT_EQ(ec, std::errc{}) << text;
     EXPECT_EQ(next, ptr) << text;
-    EXPECT_EQ(std::bit_cast<std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>(fast),
-              std::bit_cast<std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>(exact))
-        << text << ": fast " << fast << ", from_chars " << exact;
+    using Bits = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    EXPECT_EQ(std::bit_cast<Bits>(fast), std::bit_cast<Bits>(exact)) << text << ": fast " << fast << ", from_chars " << exact;
     return true;
 }
 

@@ -1,9 +1,9 @@
-#include "parser/array_memory.h"
+#include "core/huge_pages.h"
 
 #include <cstdint>
 #include <sys/mman.h>
 
-namespace bumpview::parser {
+namespace bumpview::core {
 
 void adviseHugePages(const void* data, std::size_t bytes) {
     constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
@@ -14,4 +14,4 @@ void adviseHugePages(const void* data, std::size_t bytes) {
     if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
 
-}  // namespace bumpview::parser
+}  // namespace bumpview::core
