@@ -4,7 +4,8 @@
 
 namespace bumpview::nodes {
 
-Node::Node(const NodeType& type, core::SourceLoc loc) : type_{&type}, loc_{loc} {}
+Node::Node(const NodeType& type, core::SourceLoc loc, std::pmr::memory_resource* memory)
+    : type_{&type}, loc_{loc}, stored_{memory} {}
 
 const Node::StoredField* Node::stored(std::size_t index) const {
     for (const StoredField& f : stored_) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory_resource>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,7 +19,9 @@ struct ProtoDeclaration;
 /// Nodes hold data only; they are created and owned by a Scene.
 class Node {
 public:
-    Node(const NodeType& type, core::SourceLoc loc);
+    /// `memory` holds the stored field values (a Scene passes its pool; it must outlive the node).
+    Node(const NodeType& type, core::SourceLoc loc,
+         std::pmr::memory_resource* memory = std::pmr::get_default_resource());
 
     const NodeType& type() const { return *type_; }
     core::SourceLoc loc() const { return loc_; }
@@ -84,7 +87,7 @@ private:
         FieldValue value;
     };
     const StoredField* stored(std::size_t index) const;
-    std::vector<StoredField> stored_;
+    std::pmr::vector<StoredField> stored_;
     const ProtoDeclaration* proto_ = nullptr;
     MFNode expansion_;
 };

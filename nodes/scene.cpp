@@ -24,10 +24,20 @@ Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
         core::adviseHugePages(blocks_.back().bytes.get(), capacity * sizeof(Node));
     }
     NodeBlock& block = blocks_.back();
-    Node* node = ::new (block.bytes.get() + block.used * sizeof(Node)) Node{type, loc};
+    Node* node = ::new (block.bytes.get() + block.used * sizeof(Node)) Node{type, loc, &fieldMemory_};
     ++block.used;
     ++nodeCount_;
     return *node;
+}
+
+void* Scene::HugePageMemory::do_allocate(std::size_t bytes, std::size_t alignment) {
+    void* p = ::operator new(bytes, std::align_val_t{alignment});
+    core::adviseHugePages(p, bytes);
+    return p;
+}
+
+void Scene::HugePageMemory::do_deallocate(void* p, std::size_t bytes, std::size_t alignment) {
+    ::operator delete(p, bytes, std::align_val_t{alignment});
 }
 
 Node* Scene::findDef(std::string_view name) const {

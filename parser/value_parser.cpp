@@ -41,7 +41,8 @@ void ValueParser::expected(std::string_view what) {
                                   lexer_.describeToken());
 }
 
-bool ValueParser::readFloat(float& out) {
+template <class T>
+bool ValueParser::readReal(T& out) {
     lexer_.skipSpace();
     const char* p = lexer_.position();
     const char* end = lexer_.end();
@@ -50,8 +51,11 @@ bool ValueParser::readFloat(float& out) {
         lexer_.setPosition(next);
         return true;
     }
-    return readFloatFromChars(out);
+    if constexpr (std::is_same_v<T, float>) return readFloatFromChars(out);
+    else return readDoubleFromChars(out);
 }
+
+bool ValueParser::readFloat(float& out) { return readReal(out); }
 
 bool ValueParser::readFloatFromChars(float& out) {
     const char* start = lexer_.position();
@@ -94,17 +98,7 @@ bool ValueParser::readFloatFromChars(float& out) {
     return true;
 }
 
-bool ValueParser::readDouble(double& out) {
-    lexer_.skipSpace();
-    const char* p = lexer_.position();
-    const char* end = lexer_.end();
-    if (p < end && *p == '+') ++p;
-    if (const char* next = parseShortDecimal(p, end, out); next != nullptr) {
-        lexer_.setPosition(next);
-        return true;
-    }
-    return readDoubleFromChars(out);
-}
+bool ValueParser::readDouble(double& out) { return readReal(out); }
 
 bool ValueParser::readDoubleFromChars(double& out) {
     const char* start = lexer_.position();

@@ -39,6 +39,8 @@ public:
     bool readString(std::string& out);
 
 private:
+    template <class T>
+    bool readReal(T& out);  ///< float or double: the short-decimal fast path, else from_chars.
     bool readFloatFromChars(float& out);
     bool readDoubleFromChars(double& out);
     template <class T>

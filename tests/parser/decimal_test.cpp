@@ -52,24 +52,20 @@ std::string randomDecimal(std::mt19937_64& random, int maxDigits, int exponentRa
     return text;
 }
 
-TEST(ShortDecimal, RandomFloatsMatchFromChars) {
-    std::mt19937_64 random{1};
+// Most random texts are short enough for the fast path; the rest must go to from_chars.
+template <class T>
+void expectRandomDecimalsMatch(std::uint64_t seed, int maxDigits, int exponentRange) {
+    std::mt19937_64 random{seed};
     int taken = 0;
     constexpr int kCount = 400000;
-    for (int i = 0; i < kCount; ++i) taken += matchesFromChars<float>(randomDecimal(random, 12, 14));
-    // Most of these are short enough for the fast path; the rest went to from_chars.
+    for (int i = 0; i < kCount; ++i) taken += matchesFromChars<T>(randomDecimal(random, maxDigits, exponentRange));
     EXPECT_GT(taken, kCount / 4);
     EXPECT_LT(taken, kCount);
 }
 
-TEST(ShortDecimal, RandomDoublesMatchFromChars) {
-    std::mt19937_64 random{2};
-    int taken = 0;
-    constexpr int kCount = 400000;
-    for (int i = 0; i < kCount; ++i) taken += matchesFromChars<double>(randomDecimal(random, 22, 30));
-    EXPECT_GT(taken, kCount / 4);
-    EXPECT_LT(taken, kCount);
-}
+TEST(ShortDecimal, RandomFloatsMatchFromChars) { expectRandomDecimalsMatch<float>(1, 12, 14); }
+
+TEST(ShortDecimal, RandomDoublesMatchFromChars) { expectRandomDecimalsMatch<double>(2, 22, 30); }
 
 TEST(ShortDecimal, EverySignificandNearTheFloatLimitMatches) {
     // Around 2^24, where the float fast path ends, with every exponent it accepts and more.
