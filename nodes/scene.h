@@ -125,14 +125,15 @@ private:
         std::size_t capacity = 0;
         std::size_t used = 0;
     };
-    /// Pool for the nodes' stored field values: one allocation per few thousand instead of per
-    /// node, freed all at once with the scene. Declared before the nodes' blocks, so it outlives them.
+    /// Chunks for the pool below, advised to use huge pages.
     class HugePageMemory : public std::pmr::memory_resource {
         void* do_allocate(std::size_t bytes, std::size_t alignment) override;
         void do_deallocate(void* p, std::size_t bytes, std::size_t alignment) override;
         bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
     };
     HugePageMemory chunkMemory_;
+    /// The nodes' stored field values: chunks of up to 65536 blocks instead of one heap allocation
+    /// per node. Declared before the node blocks, so it outlives the nodes.
     std::pmr::unsynchronized_pool_resource fieldMemory_{std::pmr::pool_options{65536, 4096}, &chunkMemory_};
     std::vector<NodeBlock> blocks_;
     std::size_t nodeCount_ = 0;
