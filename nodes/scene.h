@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <memory_resource>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -122,13 +123,23 @@ public:
     void setUrl(std::string url) { url_ = std::move(url); }
 
 private:
-    /// Nodes live in blocks that double in size (16 up to 4096 nodes), so a big world costs
+    /// Nodes live in blocks that double in size (16 up to 65536 nodes), so a big world costs
     /// a few allocations instead of one per few nodes; they never move.
     struct NodeBlock {
         std::unique_ptr<std::byte[]> bytes;
         std::size_t capacity = 0;
         std::size_t used = 0;
     };
+    /// Chunks for the pool below, advised to use huge pages.
+    class HugePageMemory : public std::pmr::memory_resource {
+        void* do_allocate(std::size_t bytes, std::size_t alignment) override;
+        void do_deallocate(void* p, std::size_t bytes, std::size_t alignment) override;
+        bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
+    };
+    HugePageMemory chunkMemory_;
+    /// The nodes' stored field values: chunks of up to 65536 blocks instead of one heap allocation
+    /// per node. Declared before the node blocks, so it outlives the nodes.
+    std::pmr::unsynchronized_pool_resource fieldMemory_{std::pmr::pool_options{65536, 4096}, &chunkMemory_};
     std::vector<NodeBlock> blocks_;
     std::size_t nodeCount_ = 0;
     SceneHeader header_;
