@@ -1,6 +1,7 @@
 # The shared corpus (read-only, never copied into the repository): beside the checkout by default;
 # a worktree elsewhere sets -DBUMPVIEW_CORPUS_DIR=/work/shared/corpus.
-set(BUMPVIEW_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "folder of the shared corpus (MANIFEST.tsv)")
+get_filename_component(BUMPVIEW_DEFAULT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" ABSOLUTE)
+set(BUMPVIEW_CORPUS_DIR "${BUMPVIEW_DEFAULT_CORPUS_DIR}" CACHE PATH "folder of the shared corpus (MANIFEST.tsv)")
 
 # One executable per module; each test file is listed in its module's folder.
 set(BUMPVIEW_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH

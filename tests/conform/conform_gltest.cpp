@@ -13,7 +13,7 @@ namespace bumpview::conform {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kCorpus = BUMPVIEW_CORPUS_DIR;
+const fs::path kCorpus = fs::path(BUMPVIEW_CORPUS_DIR).lexically_normal();
 const fs::path kSource = BUMPVIEW_SOURCE_DIR;
 
 Expectations checkedInExpectations() {

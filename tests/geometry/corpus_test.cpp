@@ -11,22 +11,10 @@
 #include "geometry/mesh_cache.h"
 #include "geometry_test_util.h"
 #include "parser/load.h"
+#include "tests/corpus_manifest.h"
 
 namespace bumpview::geometry {
 namespace {
-
-std::vector<std::string> corpusWorlds() {
-    std::ifstream manifest{std::string{BUMPVIEW_CORPUS_DIR} + "/MANIFEST.tsv"};
-    std::vector<std::string> paths;
-    std::string line;
-    std::getline(manifest, line);  // header
-    while (std::getline(manifest, line)) {
-        std::istringstream columns{line};
-        std::string id, path;
-        if (std::getline(columns, id, '\t') && std::getline(columns, path, '\t')) paths.push_back(path);
-    }
-    return paths;
-}
 
 /// Every geometry node reachable from the roots: through SFNode/MFNode fields
 /// and PROTO/Inline expansions, each node once.
@@ -43,7 +31,7 @@ void collectGeometry(const nodes::Node* node, std::set<const nodes::Node*>& seen
 }
 
 TEST(Corpus, EveryWorldBuildsFiniteMeshes) {
-    const std::vector<std::string> worlds = corpusWorlds();
+    const std::vector<std::string> worlds = bumpview::testing::corpusManifestPaths();
     ASSERT_FALSE(worlds.empty());
     std::size_t totalMeshes = 0;
     for (const std::string& path : worlds) {

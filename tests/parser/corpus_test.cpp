@@ -5,25 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "tests/parser/parser_test_util.h"
+#include "tests/corpus_manifest.h"
 
 namespace bumpview::parser::test {
 namespace {
 
-std::vector<std::string> manifestPaths() {
-    std::ifstream manifest{BUMPVIEW_CORPUS_DIR "/MANIFEST.tsv"};
-    std::vector<std::string> paths;
-    std::string line;
-    std::getline(manifest, line);  // header
-    while (std::getline(manifest, line)) {
-        std::istringstream columns{line};
-        std::string id, path;
-        if (std::getline(columns, id, '\t') && std::getline(columns, path, '\t')) paths.push_back(path);
-    }
-    return paths;
-}
-
 TEST(Corpus, EveryWorldLoadsWithoutErrors) {
-    const std::vector<std::string> paths = manifestPaths();
+    const std::vector<std::string> paths = bumpview::testing::corpusManifestPaths();
     ASSERT_EQ(paths.size(), 34u);
     for (const std::string& path : paths) {
         SCOPED_TRACE(path);

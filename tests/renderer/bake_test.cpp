@@ -12,6 +12,7 @@
 #include "geometry/build_mesh.h"
 #include "renderer/shape_plan.h"
 #include "renderer/technique.h"
+#include "tests/corpus_manifest.h"
 
 namespace bumpview::testing {
 namespace {
@@ -178,21 +179,8 @@ Shape { geometry Sphere {} }
     EXPECT_NE(baked->text.find("Box"), std::string::npos);
 }
 
-std::vector<std::string> corpusWorlds() {
-    std::ifstream manifest{std::string{BUMPVIEW_CORPUS_DIR} + "/MANIFEST.tsv"};
-    std::vector<std::string> paths;
-    std::string line;
-    std::getline(manifest, line);  // header
-    while (std::getline(manifest, line)) {
-        std::istringstream columns{line};
-        std::string id, path;
-        if (std::getline(columns, id, '\t') && std::getline(columns, path, '\t')) paths.push_back(path);
-    }
-    return paths;
-}
-
 TEST(Bake, EveryCorpusWorldBakesFiniteAndReloadsWithoutErrors) {
-    const std::vector<std::string> worlds = corpusWorlds();
+    const std::vector<std::string> worlds = bumpview::testing::corpusManifestPaths();
     ASSERT_FALSE(worlds.empty());
     std::size_t shapes = 0;
     for (const std::string& path : worlds) {

@@ -31,19 +31,24 @@ std::array<int, 3> pixelAt(const std::vector<std::uint8_t>& rgba, int width, int
     return {rgba[i], rgba[i + 1], rgba[i + 2]};
 }
 
+// Clears a width x height target to (r, g, b), sets each image in turn on one Overlay, draws
+// the last one `margin` pixels in, and reads the target back.
+std::vector<std::uint8_t> drawOverlay(int width, int height, float r, float g, float b,
+                                      const std::vector<imaging::Image>& images, int margin,
+                                      core::DiagnosticList& diagnostics) {
+    OffscreenTarget target(width, height);
+    target.clear(r, g, b);
+    Overlay overlay(diagnostics);
+    for (const imaging::Image& image : images) overlay.setImage(image);
+    overlay.draw(width, height, margin);
+    finishGl();
+    return target.readRgba8();
+}
+
 TEST(Overlay, DrawsUnscaledAtTheTopLeftMarginBlendedByAlpha) {
     ASSERT_TRUE(testing::ensureGlContext());
     core::DiagnosticList diagnostics;
-    std::vector<std::uint8_t> pixels;
-    {
-        OffscreenTarget target(16, 8);
-        target.clear(0.0f, 0.0f, 1.0f);
-        Overlay overlay(diagnostics);
-        overlay.setImage(halfOpaqueRed());
-        overlay.draw(16, 8, 3);
-        finishGl();
-        pixels = target.readRgba8();
-    }
+    const std::vector<std::uint8_t> pixels = drawOverlay(16, 8, 0.0f, 0.0f, 1.0f, {halfOpaqueRed()}, 3, diagnostics);
     EXPECT_TRUE(diagnostics.all().empty());
     // Image pixels (0..3, 0..1) land at (3..6, 3..4); the left half replaces the blue, the right half leaves it.
     EXPECT_EQ(pixelAt(pixels, 16, 3, 3), (std::array<int, 3>{255, 0, 0}));
@@ -57,17 +62,8 @@ TEST(Overlay, DrawsUnscaledAtTheTopLeftMarginBlendedByAlpha) {
 TEST(Overlay, AnEmptyImageDrawsNothing) {
     ASSERT_TRUE(testing::ensureGlContext());
     core::DiagnosticList diagnostics;
-    std::vector<std::uint8_t> pixels;
-    {
-        OffscreenTarget target(8, 8);
-        target.clear(0.0f, 1.0f, 0.0f);
-        Overlay overlay(diagnostics);
-        overlay.setImage(halfOpaqueRed());
-        overlay.setImage(imaging::Image{});
-        overlay.draw(8, 8, 0);
-        finishGl();
-        pixels = target.readRgba8();
-    }
+    const std::vector<std::uint8_t> pixels =
+        drawOverlay(8, 8, 0.0f, 1.0f, 0.0f, {halfOpaqueRed(), imaging::Image{}}, 0, diagnostics);
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) EXPECT_EQ(pixelAt(pixels, 8, x, y), (std::array<int, 3>{0, 255, 0}));
 }
