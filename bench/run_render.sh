@@ -9,7 +9,7 @@
 # Environment:
 #   BUMPVIEW_BENCH_BUILD_DIR   build directory (default: build-bench)
 #   BUMPVIEW_BENCH_FRAMES      frames bumpview draws per world (default 30; the median is reported)
-#   BUMPVIEW_BENCH_METHOD      bumpview technique for worlds with a normal map (default normal)
+#   BUMPVIEW_BENCH_METHOD      bumpview technique measured beside none and steep-shadow (default normal)
 #   BUMPVIEW_BENCH_TIMEOUT     seconds before one run is killed (default 300)
 # view3dscene is optional (BUMPVIEW_SETUP_EXTRA="libcoin-dev view3dscene xvfb xauth" scripts/setup.sh).
 set -euo pipefail
@@ -59,6 +59,7 @@ field() { sed -n "s/.*\b$1=\([^ ]*\).*/\1/p"; }
 json() { /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2], {}, {"d": d}))' "$@"; }
 
 rows=()
+castleFrames=$((frames + 1))
 for entry in "${scenes[@]}"; do
   name=${entry%%|*}
   path=${entry#*|}
@@ -68,39 +69,50 @@ for entry in "${scenes[@]}"; do
     continue
   fi
 
-  # bumpview: one process with --stats; the whole process wall time is load-to-last-frame.
-  log "bumpview $name"
-  bvNote="$method, $frames frames"
-  if "$measure" --stdout "$results/$slug.json" --timeout "$timeout" -- \
-    "$bumpview" render "$path" -o "$results/$slug.bumpview.png" --size 800x600 --method "$method" \
-    --frames "$frames" --stats 2>"$results/$slug.bumpview.err"; then
-    line=$(tail -n 1 "$results/$slug.bumpview.err")
-    bvProcess=$(field seconds <<<"$line")
-    bvPeak=$(field peak_kib <<<"$line")
-    firstFrame=$(json "$results/$slug.json" \
-      'round((d["times_ms"]["parse"] + d["times_ms"]["scene"] + d["times_ms"]["prepare_total"] + d["times_ms"]["first_frame"]) / 1000, 3)')
-    medianFrame=$(json "$results/$slug.json" 'round(d["times_ms"]["median_frame"], 2)')
-  else
-    bvProcess=- bvPeak=0 firstFrame=- medianFrame=-
-    bvNote="failed (see $results/$slug.bumpview.err)"
-  fi
+  # bumpview: one process per method with --stats; the whole process wall time is load-to-last-frame.
+  for m in none $method steep-shadow; do
+    log "bumpview $name ($m)"
+    bvNote="$m, $frames frames"
+    if "$measure" --stdout "$results/$slug.$m.json" --timeout "$timeout" -- \
+      "$bumpview" render "$path" -o "$results/$slug.$m.bumpview.png" --size 800x600 --method "$m" \
+      --frames "$frames" --stats 2>"$results/$slug.$m.bumpview.err"; then
+      line=$(tail -n 1 "$results/$slug.$m.bumpview.err")
+      bvProcess=$(field seconds <<<"$line")
+      bvPeak=$(field peak_kib <<<"$line")
+      firstFrame=$(json "$results/$slug.$m.json" \
+        'round((d["times_ms"]["parse"] + d["times_ms"]["scene"] + d["times_ms"]["prepare_total"] + d["times_ms"]["first_frame"]) / 1000, 3)')
+      medianFrame=$(json "$results/$slug.$m.json" 'round(d["times_ms"]["median_frame"], 2)')
+    else
+      bvProcess=- bvPeak=0 firstFrame=- medianFrame=-
+      bvNote="$m failed (see $results/$slug.$m.bumpview.err)"
+    fi
+    rows+=("| $name | bumpview | $firstFrame | $medianFrame | $bvProcess | $(awk -v k="$bvPeak" 'BEGIN {printf "%.0f", k * 1024 / 1e6}') | $bvNote |")
+  done
 
-  # view3dscene: one screenshot at time 0 through Xvfb; only whole-process time is visible from outside.
-  v3Process=- v3Peak=0 v3Note="not available: view3dscene or xvfb-run not installed"
+  # view3dscene, through Xvfb, with its default rendering options: one run that saves 1 frame, one that
+  # saves 1 + $frames (BMP, cheap to write). Only whole-process times are visible from outside, so the
+  # frame time is the difference over $frames; it includes reading back and writing each BMP, which
+  # bumpview's median frame does not.
+  v3Process=- v3Peak=0 v3Frame=- v3Note="not available: view3dscene or xvfb-run not installed"
   if command -v view3dscene >/dev/null && command -v xvfb-run >/dev/null; then
     log "view3dscene $name"
+    shots=$results/$slug.view3dscene
+    rm -rf "$shots" && mkdir -p "$shots"
     if "$measure" --stdout /dev/null --timeout "$timeout" -- xvfb-run -a view3dscene "$path" --geometry 800x600 \
-      --screenshot 0 "$results/$slug.view3dscene.png" 2>"$results/$slug.view3dscene.err"; then
+      --screenshot-range 0 0.04 1 "$shots/one_@counter(4).bmp" 2>"$results/$slug.view3dscene.err" &&
+      "$measure" --stdout /dev/null --timeout "$timeout" -- xvfb-run -a view3dscene "$path" --geometry 800x600 \
+        --screenshot-range 0 0.04 "$castleFrames" "$shots/many_@counter(4).bmp" 2>"$results/$slug.view3dscene_many.err"; then
       line=$(tail -n 1 "$results/$slug.view3dscene.err")
       v3Process=$(field seconds <<<"$line")
       v3Peak=$(field peak_kib <<<"$line")
-      v3Note="screenshot at t=0, includes Xvfb start"
+      many=$(tail -n 1 "$results/$slug.view3dscene_many.err" | field seconds)
+      v3Frame=$(awk -v a="$v3Process" -v b="$many" -v n="$frames" 'BEGIN {printf "%.2f", (b - a) * 1000 / n}')
+      v3Note="default options; process s includes Xvfb start; frame = (t($castleFrames frames) - t(1)) / $frames, with BMP writing"
     else
-      v3Note="failed or timed out (see $results/$slug.view3dscene.err)"
+      v3Note="failed or timed out (see $results/$slug.view3dscene*.err)"
     fi
   fi
-  rows+=("| $name | bumpview | $firstFrame | $medianFrame | $bvProcess | $(awk -v k="$bvPeak" 'BEGIN {printf "%.0f", k * 1024 / 1e6}') | $bvNote |")
-  rows+=("| $name | view3dscene | - | - | $v3Process | $(awk -v k="$v3Peak" 'BEGIN {printf "%.0f", k * 1024 / 1e6}') | $v3Note |")
+  rows+=("| $name | view3dscene | - | $v3Frame | $v3Process | $(awk -v k="$v3Peak" 'BEGIN {printf "%.0f", k * 1024 / 1e6}') | $v3Note |")
 done
 
 # Xvfb's own start-up, so view3dscene's numbers can be read net of it.
@@ -123,5 +135,7 @@ printf '%s\n' "${rows[@]}"
 echo
 echo "800x600. bumpview: load to first frame = parse + scene + prepare (geometry, upload, programs) + first frame, from"
 echo "\`bumpview render --stats\`; median frame over $frames frames (glFinish after each). process s: whole process, wall,"
-echo "for bumpview including PNG writing. view3dscene: \`xvfb-run -a view3dscene WORLD --geometry 800x600 --screenshot 0"
-echo "OUT.png\`, whole process; \`xvfb-run -a true\` alone takes $xvfbBaseline s here. peak MB: peak RSS (ru_maxrss)."
+echo "for bumpview including PNG writing; rows for none, $method and steep-shadow. view3dscene: \`xvfb-run -a view3dscene"
+echo "WORLD --geometry 800x600 --screenshot-range 0 0.04 N OUT_@counter(4).bmp\` with N = 1 (process s, peak) and"
+echo "N = $castleFrames (frame ms = difference / $frames, including BMP writing); \`xvfb-run -a true\` alone takes $xvfbBaseline s"
+echo "here. peak MB: peak RSS (ru_maxrss)."
