@@ -1,18 +1,21 @@
-// "relief": refined occlusion. A linear search down the view ray with no more layers than
-// the shift needs, then false-position refinement inside the bracket it found:
+// "relief": refined occlusion. A search down the view ray with no more layers than the
+// shift needs, then false-position refinement inside the bracket it found:
 //   n = round(min(mix(24, 8, V.z), L / 2)·layerScale) in [1, 64], L = the whole shift
 //   s·|V.xy| / max(V.z, 0.1) in texels of the height map (level 0): one layer per 2 texels
 //   of shift at most, so a head-on view marches 1–2 layers where steep marches 10;
 //   Δuv = −s·V.xy / (max(V.z, 0.1)·n).
-// The last layer above the surface (gap g₀ = layer − A > 0) and the first at or below it
-// (g₁ ≤ 0) bracket the crossing. Two false-position steps (regula falsi: the secant of the
-// bracket, t = g₀ / (g₀ − g₁), then the half that still brackets the crossing is kept)
-// replace relief mapping's bisections (Policarpo et al. 2005): on a smooth field each one
-// gains far more than a halving. Only as many as the layer is long: 2 when a layer spans
-// more than 4 texels, 1 above 1 texel, else none. Then the crossing is interpolated inside
-// the final bracket (Tatarchuk 2006, POM). When the first sample is already at the surface
-// (A = 1) there is no bracket and the unshifted uv is exact. Taps: at most n + 1 + 2
-// heights, plus 1 normal.
+// With n > 1 the search is linear: the last layer above the surface (gap g₀ = layer − A > 0)
+// and the first at or below it (g₁ ≤ 0) bracket the crossing. With n = 1 it is a parallax
+// start (Kaneko et al. 2001, iterated as in Premecz 2006): from the last sample above the
+// surface the next is where the ray meets the plane at that sample's height, until one lands
+// at or below the surface. False-position steps (regula falsi: the secant of the bracket,
+// t = g₀ / (g₀ − g₁), then the half that still brackets the crossing is kept) replace relief
+// mapping's bisections (Policarpo et al. 2005): on a smooth field each one gains far more
+// than a halving. Only as many as the layer is long: 2 when a layer spans more than 4 texels,
+// 1 above 1 texel, else none. Then the crossing is interpolated inside the final bracket
+// (Tatarchuk 2006, POM). When the first sample is already at the surface (A = 1) there is no
+// bracket, the unshifted uv is exact and its texel gives the normal. Taps: at most n + 1 + 2
+// heights, plus 1 normal. spec/techniques.md "relief".
 #include "internal/height_technique.h"
 #include "internal/techniques.h"
 
@@ -22,6 +25,11 @@ namespace {
 
 constexpr std::string_view kFragmentHooks = R"glsl(
 #define RELIEF_REFINEMENTS 2
+// Refinements after the search, as many as the bracket is long in texels: a secant over a
+// bracket of a texel or less is already within the map's resolution.
+int reliefRefinements(float bracketTexels) {
+    return bracketTexels > 4.0 ? RELIEF_REFINEMENTS : (bracketTexels > 1.0 ? 1 : 0);
+}
 vec2 bumpShiftedUV(BumpSurface s) {
     bumpBeginFetches(s.uv);
     vec3 v = s.viewTangent;
@@ -31,34 +39,54 @@ vec2 bumpShiftedUV(BumpSurface s) {
     vec2 texels = vec2(textureSize(bumpNormalMap, 0));
 #endif
     vec2 shiftUV = -v.xy * bumpHeightScale / bumpClampedCosine(v);
-    float needed = length(shiftUV * texels) * 0.5;
-    int layers = bumpLayerCountAtMost(v.z, 8, 24, needed);
-    BumpMarch m = bumpMarchDown(s.uv, shiftUV / float(layers), layers);
-    if (!m.crossed) return m.uv;
-    // Refine only as far as the layer is long: a secant over a bracket of a texel or less is
-    // already within the map's resolution.
-    float layerTexels = length(shiftUV * texels) / float(layers);
-    int refinements = layerTexels > 4.0 ? RELIEF_REFINEMENTS : (layerTexels > 1.0 ? 1 : 0);
-    for (int i = 0; i < RELIEF_REFINEMENTS; ++i) {
+    float shiftTexels = length(shiftUV * texels);
+    int layers = bumpLayerCountAtMost(v.z, 8, 24, shiftTexels * 0.5);
+    // With one layer the search is a parallax start: the first sample is the entry (0 heights
+    // marched), the next ones follow the ray to where it meets the plane at the height of the
+    // last sample above the surface (exact on a plane), until one lands at or below it.
+    BumpMarch m = bumpMarchDown(s.uv, shiftUV / float(layers), layers == 1 ? 0 : layers);
+    bool bracketed = m.crossed;
+    if (!(m.gap > 0.0) && !bracketed) return m.uv;
+    int refinements = reliefRefinements(shiftTexels / float(layers)) + (bracketed ? 0 : 1);
+    for (int i = 0; i <= RELIEF_REFINEMENTS; ++i) {
         if (i >= refinements) break;
-        float t = m.previousGap / (m.previousGap - m.gap);
-        vec2 middleUV = mix(m.previousUV, m.uv, t);
-        float middleLayer = mix(m.previousLayer, m.layer, t);
-        float middleGap = middleLayer - bumpFetchHeight(middleUV);
-        if (middleGap > 0.0) {
-            m.previousUV = middleUV;
-            m.previousLayer = middleLayer;
-            m.previousGap = middleGap;
+        vec2 nextUV;
+        float nextLayer;
+        if (bracketed) {
+            float t = m.previousGap / (m.previousGap - m.gap);
+            nextUV = mix(m.previousUV, m.uv, t);
+            nextLayer = mix(m.previousLayer, m.layer, t);
         } else {
-            m.uv = middleUV;
-            m.layer = middleLayer;
-            m.gap = middleGap;
+            nextUV = m.uv + m.gap * shiftUV;
+            nextLayer = m.layer - m.gap;
+        }
+        float nextGap = nextLayer - bumpFetchHeight(nextUV);
+        if (nextGap > 0.0) {
+            if (!bracketed) {
+                m.uv = nextUV;
+                m.layer = nextLayer;
+                m.gap = nextGap;
+            }
+            m.previousUV = nextUV;
+            m.previousLayer = nextLayer;
+            m.previousGap = nextGap;
+        } else {
+            if (!bracketed) {
+                m.previousUV = m.uv;
+                m.previousLayer = m.layer;
+                m.previousGap = m.gap;
+                bracketed = true;
+            }
+            m.uv = nextUV;
+            m.layer = nextLayer;
+            m.gap = nextGap;
         }
     }
+    if (!bracketed) return m.uv + m.gap * shiftUV;
     float t = m.previousGap / (m.previousGap - m.gap);
     return mix(m.previousUV, m.uv, t);
 }
-vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) { return bumpMappedNormal(s, uv); }
+vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) { return bumpMarchedNormal(s, uv); }
 float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) { return 1.0; }
 )glsl";
 

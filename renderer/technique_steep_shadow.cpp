@@ -25,7 +25,7 @@ vec2 bumpShiftedUV(BumpSurface s) {
     bumpHitHeight = m.layer - m.gap;
     return m.uv;
 }
-vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) { return bumpMappedNormal(s, uv); }
+vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) { return bumpMarchedNormal(s, uv); }
 float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
     float length2 = dot(lightTangent, lightTangent);
     if (!(length2 > 1e-12)) return 1.0;

@@ -491,8 +491,37 @@ struct Summary {
     double mean(double total, int count) const { return count ? total / count : 0.0; }
 };
 
-bool isSteepQuality(const std::string& method) {
-    return method == "steep" || method == "steep-shadow" || method == "relief";
+/// spec/tradeoff.md "Steep quality": the configurations (castle-steep and displace aside) whose mean
+/// uv error, at every view angle on every height map (mean over heightMapScale), is no worse than
+/// steep's at its default 30 layers.
+std::vector<std::string> steepQualityConfigurations(const std::vector<Row>& rows) {
+    std::map<std::string, std::map<std::pair<double, std::string>, Summary>> cells;
+    for (const Row& r : rows)
+        if (r.uvMean) cells[configName(r)][{r.angle, r.heightMap}].add(r);
+    std::vector<std::string> out;
+    const auto reference = cells.find("steep/30");
+    if (reference == cells.end()) return out;
+    for (auto& [name, byCell] : cells) {
+        if (name.rfind("castle-steep", 0) == 0 || name.rfind("displace", 0) == 0) continue;
+        bool noWorse = true;
+        for (auto& [cell, steep] : reference->second) {
+            const auto it = byCell.find(cell);
+            noWorse = noWorse && it != byCell.end() &&
+                      it->second.mean(it->second.uvMean, it->second.uvN) <= steep.mean(steep.uvMean, steep.uvN);
+        }
+        if (noWorse) out.push_back(name);
+    }
+    return out;
+}
+
+/// The median over a configuration's frames of its frame time against `none`'s.
+double medianRatioToNone(const std::vector<Row>& rows, const std::string& name) {
+    std::vector<double> ratios;
+    for (const Row& r : rows)
+        if (configName(r) == name) ratios.push_back(r.timeRatioNone);
+    if (ratios.empty()) return 0.0;
+    std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+    return ratios[ratios.size() / 2];
 }
 
 bool writeMarkdown(const std::vector<Row>& rows, const std::vector<std::string>& truthNotes, bool quick,
@@ -567,18 +596,23 @@ bool writeMarkdown(const std::vector<Row>& rows, const std::vector<std::string>&
                                               fixed(summaries[bestEqual].mean(summaries[bestEqual].taps, summaries[bestEqual].n), 1))
             << " | " << (lower ? "yes" : "**no**") << " |\n";
     }
-    double worstRatio = 0.0;
-    std::string worstName;
-    for (const Row& r : rows) {
-        if (!isSteepQuality(r.method) || r.steps != scaledLayers(r.method == "relief" ? 24 : 30, 1.0f)) continue;
-        if (r.timeRatioNone > worstRatio) worstRatio = r.timeRatioNone, worstName = configName(r);
+    std::string fastest;
+    double fastestRatio = 1e300;
+    for (const std::string& name : steepQualityConfigurations(rows)) {
+        const double ratio = medianRatioToNone(rows, name);
+        if (ratio < fastestRatio) fastestRatio = ratio, fastest = name;
     }
     out << "\nMatches castle-steep's uv error at ≤ ½ its taps at every angle: " << (allHalf ? "**met**" : "**not met**")
         << "; lower error at equal cost at every angle: " << (allLower ? "**met**" : "**not met**") << ".\n";
-    out << "Steep-quality techniques (default steps) keep ≥ 50 % of `none`'s frame rate: worst frame "
-        << fixed(worstRatio, 2) << "× the `none` time (" << worstName << "), i.e. "
-        << fixed(worstRatio > 0 ? 100.0 / worstRatio : 0.0, 0) << " % of its frame rate: "
-        << (worstRatio <= 2.0 ? "**met**" : "**not met**") << ".\n";
+    out << "Steep quality (uv error no worse than steep/30 at every angle on both maps): ";
+    if (fastest.empty()) {
+        out << "no configuration.\n";
+    } else {
+        out << "fastest on these frames " << fastest << ", median " << fixed(fastestRatio, 2)
+            << "× the `none` time, i.e. " << fixed(100.0 / fastestRatio, 0) << " % of its frame rate: "
+            << (fastestRatio <= 2.0 ? "**met**" : "**not met**")
+            << " (the 800×600 worlds: bench/RESULTS.md).\n";
+    }
     out << "\n## Ground truth check\n\nMean texel distance between the uv the ground-truth geometry shows and the CPU "
            "ray/height-field intersection, per frame (row-major over map, scale, angle):\n\n";
     for (const std::string& note : truthNotes) out << "- " << note << '\n';

@@ -25,6 +25,13 @@ void bumpBeginFetches(vec2 uv) {
     bumpUVdy = dFdy(uv);
 }
 
+// The last height fetch from the normal map's alpha: the whole RGBA texel and its uv.
+// A march whose result is one of its own samples reads the normal from that texel
+// (bumpMarchedNormal) instead of fetching the same texel again.
+vec4 bumpLastTexel = vec4(0.0);
+vec2 bumpLastUV = vec2(0.0);
+bool bumpHasLastTexel = false;
+
 // Height A(uv), white = high: the separate height map's red, else the normal map's
 // alpha (an RGB normal map reads alpha 1: flat at the polygon, no shift).
 float bumpFetchHeight(vec2 uv) {
@@ -32,20 +39,36 @@ float bumpFetchHeight(vec2 uv) {
 #ifdef HAS_HEIGHT_MAP
     return textureGrad(bumpHeightMap, uv, bumpUVdx, bumpUVdy).r;
 #else
-    return textureGrad(bumpNormalMap, uv, bumpUVdx, bumpUVdy).a;
+    bumpLastTexel = textureGrad(bumpNormalMap, uv, bumpUVdx, bumpUVdy);
+    bumpLastUV = uv;
+    bumpHasLastTexel = true;
+    return bumpLastTexel.a;
 #endif
 }
 
-// The normal map at `uv`, decoded (2·rgb − 1, xy × normalScale) and taken to eye
-// space. A texel that decodes to (almost) nothing — (128,128,128) gives length
-// 0.007 — is no direction: the geometric normal is used instead of normalising noise.
-vec3 bumpMappedNormal(BumpSurface s, vec2 uv) {
-    ++bumpTaps;
-    vec3 tangentNormal = textureGrad(bumpNormalMap, uv, bumpUVdx, bumpUVdy).rgb * 2.0 - 1.0;
+// A normal-map texel decoded (2·rgb − 1, xy × normalScale) and taken to eye space.
+// A texel that decodes to (almost) nothing — (128,128,128) gives length 0.007 — is no
+// direction: the geometric normal is used instead of normalising noise.
+vec3 bumpDecodedNormal(BumpSurface s, vec4 texel) {
+    vec3 tangentNormal = texel.rgb * 2.0 - 1.0;
     tangentNormal.xy *= bumpNormalScale;
     if (!(dot(tangentNormal, tangentNormal) > 1e-4)) return s.normal;
     vec3 n = s.eyeFromTangent * tangentNormal;
     return dot(n, n) > 1e-12 ? normalize(n) : s.normal;
+}
+
+// The normal map at `uv`: one fetch.
+vec3 bumpMappedNormal(BumpSurface s, vec2 uv) {
+    ++bumpTaps;
+    return bumpDecodedNormal(s, textureGrad(bumpNormalMap, uv, bumpUVdx, bumpUVdy));
+}
+
+// The normal at a march's result `uv`: when it is exactly where the last height was
+// fetched (the steep family's result always is, relief's when the entry is at the top),
+// that RGBA texel already holds the normal and no second fetch is made.
+vec3 bumpMarchedNormal(BumpSurface s, vec2 uv) {
+    if (bumpHasLastTexel && bumpLastUV == uv) return bumpDecodedNormal(s, bumpLastTexel);
+    return bumpMappedNormal(s, uv);
 }
 
 // max(v.z, BUMP_MIN_COSINE) for a tangent-space direction v.
