@@ -28,7 +28,8 @@ constexpr std::string_view kFragmentHooks = R"glsl(
 // Refinements after the search, as many as the bracket is long in texels: a secant over a
 // bracket of a texel or less is already within the map's resolution.
 int reliefRefinements(float bracketTexels) {
-    return bracketTexels > 4.0 ? RELIEF_REFINEMENTS : (bracketTexels > 1.0 ? 1 : 0);
+    float effort = bracketTexels * bumpLayerScale;
+    return effort > 4.0 ? RELIEF_REFINEMENTS : (effort > 1.0 ? 1 : 0);
 }
 vec2 bumpShiftedUV(BumpSurface s) {
     bumpBeginFetches(s.uv);
@@ -39,7 +40,15 @@ vec2 bumpShiftedUV(BumpSurface s) {
     vec2 texels = vec2(textureSize(bumpNormalMap, 0));
 #endif
     vec2 shiftUV = -v.xy * bumpHeightScale / bumpClampedCosine(v);
-    float shiftTexels = length(shiftUV * texels);
+    // The shift in texels of a minified surface's mip level: where a pixel spans more than
+    // one level-0 texel in *both* screen directions, the fetches read a level blurred over
+    // that many texels and finer layers resolve nothing more. The shorter gradient (in
+    // level-0 texels) is taken, not GL's longer one (GL 4.6 §8.14.1), so a surface that is
+    // only foreshortened (a grazing view, minified along the shift) keeps its layers.
+    vec2 texelsDx = bumpUVdx * texels;
+    vec2 texelsDy = bumpUVdy * texels;
+    float footprint = min(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy));
+    float shiftTexels = length(shiftUV * texels) / (footprint > 1.0 ? sqrt(footprint) : 1.0);
     int layers = bumpLayerCountAtMost(v.z, 8, 24, shiftTexels * 0.5);
     // With one layer the search is a parallax start: the first sample is the entry (0 heights
     // marched), the next ones follow the ray to where it meets the plane at the height of the
@@ -47,7 +56,10 @@ vec2 bumpShiftedUV(BumpSurface s) {
     BumpMarch m = bumpMarchDown(s.uv, shiftUV / float(layers), layers == 1 ? 0 : layers);
     bool bracketed = m.crossed;
     if (!(m.gap > 0.0) && !bracketed) return m.uv;
-    int refinements = reliefRefinements(shiftTexels / float(layers)) + (bracketed ? 0 : 1);
+    // The parallax start's first step is skipped when the whole shift is within half a texel:
+    // parallax's own guess from the entry is then as close as the map resolves.
+    int refinements = reliefRefinements(shiftTexels / float(layers)) +
+                      (bracketed || !(shiftTexels * bumpLayerScale > 0.5) ? 0 : 1);
     for (int i = 0; i <= RELIEF_REFINEMENTS; ++i) {
         if (i >= refinements) break;
         vec2 nextUV;
