@@ -1,8 +1,9 @@
 // "relief": refined occlusion. A search down the view ray with no more layers than the
 // shift needs, then false-position refinement inside the bracket it found:
 //   n = round(min(mix(24, 8, V.z), L / 2)·layerScale) in [1, 64], L = the whole shift
-//   s·|V.xy| / max(V.z, 0.1) in texels of the height map (level 0): one layer per 2 texels
-//   of shift at most, so a head-on view marches 1–2 layers where steep marches 10;
+//   s·|V.xy| / max(V.z, 0.1) in texels of the mip level a minified surface samples (level 0
+//   divided by the pixel's footprint along its shorter screen direction): one layer per 2
+//   texels of shift at most, so a head-on view marches 1–2 layers where steep marches 10;
 //   Δuv = −s·V.xy / (max(V.z, 0.1)·n).
 // With n > 1 the search is linear: the last layer above the surface (gap g₀ = layer − A > 0)
 // and the first at or below it (g₁ ≤ 0) bracket the crossing. With n = 1 it is a parallax
@@ -11,8 +12,9 @@
 // at or below the surface. False-position steps (regula falsi: the secant of the bracket,
 // t = g₀ / (g₀ − g₁), then the half that still brackets the crossing is kept) replace relief
 // mapping's bisections (Policarpo et al. 2005): on a smooth field each one gains far more
-// than a halving. Only as many as the layer is long: 2 when a layer spans more than 4 texels,
-// 1 above 1 texel, else none. Then the crossing is interpolated inside the final bracket
+// than a halving. Only as many as the layer is long (times layerScale): 2 when a layer spans
+// more than 4 texels, 1 above 1 texel, else none; a shift within half a texel takes parallax's
+// guess from the entry without any step. Then the crossing is interpolated inside the final bracket
 // (Tatarchuk 2006, POM). When the first sample is already at the surface (A = 1) there is no
 // bracket, the unshifted uv is exact and its texel gives the normal. Taps: at most n + 1 + 2
 // heights, plus 1 normal. spec/techniques.md "relief".
