@@ -110,9 +110,11 @@ TEST(AutoMethod, TwoShapesAtDifferentAnglesGetDifferentTechniques) {
     EXPECT_EQ(right.choice.steps, 12);
     EXPECT_FLOAT_EQ(right.choice.layerScale, 0.5f);
     // What the GPU did: `normal` fetches the normal map and the colour texture, exactly 2 per
-    // pixel; relief marches the height field, far more on a quad seen at 80°.
+    // pixel; relief marches the height field, more than parallax's 3 fetches on a quad seen at
+    // 80° (this 512² map on a quad ~30 pixels wide is minified, and relief counts its layers in
+    // texels of the sampled level, spec/techniques.md "relief", so not many more).
     EXPECT_EQ(mostTaps(frame.taps, 0, kWidth / 2), 2.0f);
-    EXPECT_GT(mostTaps(frame.taps, kWidth / 2, kWidth), 6.0f);
+    EXPECT_GT(mostTaps(frame.taps, kWidth / 2, kWidth), 3.0f);
 }
 
 TEST(AutoMethod, ChoiceIsTheCheapestUnderTheBound) {
