@@ -1,7 +1,13 @@
 #include "core/huge_pages.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <iterator>
+
+#include <malloc.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 namespace bumpview::core {
 
@@ -12,6 +18,35 @@ void adviseHugePages(const void* data, std::size_t bytes) {
     const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
     // madvise(2) needs page-aligned ranges; a partial huge page at either end stays as it is.
     if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+void reserveHugePageHeap(std::size_t reserveBytes) {
+#if defined(__GLIBC__)
+    // glibc extends its heap with brk() by the request plus M_TOP_PAD. A fresh brk area is a
+    // new mapping without the huge-page advice, so the whole reserve is taken in one growth
+    // and advised once; a trim threshold above it keeps free() from giving it back.
+    const int reserve = static_cast<int>(std::min<std::size_t>(reserveBytes, 1u << 30));
+    if (::mallopt(M_TOP_PAD, reserve) == 0 || ::mallopt(M_TRIM_THRESHOLD, reserve * 2 - 1) == 0) return;
+    void* const before = ::sbrk(0);
+    // Blocks below the mmap threshold, taken until one no longer fits the heap's free top
+    // and forces the growth (a few at most: the young heap's top is small).
+    constexpr std::size_t kProbe = 96u << 10;
+    void* probes[64] = {};
+    void* after = before;
+    for (std::size_t i = 0; i < std::size(probes) && after == before; ++i) {
+        probes[i] = std::malloc(kProbe);
+        after = ::sbrk(0);
+    }
+    for (void* probe : probes) std::free(probe);
+    if (before == reinterpret_cast<void*>(-1) || after == reinterpret_cast<void*>(-1)) return;
+    const auto begin = reinterpret_cast<const char*>(before);
+    const auto end = reinterpret_cast<const char*>(after);
+    if (end > begin) adviseHugePages(begin, static_cast<std::size_t>(end - begin));
+    // Later growths (a world larger than the reserve) go back to glibc's default padding.
+    ::mallopt(M_TOP_PAD, 128 << 10);
+#else
+    (void)reserveBytes;
+#endif
 }
 
 }  // namespace bumpview::core

@@ -10,4 +10,12 @@ namespace bumpview::core {
 /// (bench/RESULTS.md). Only advice: ignored where huge pages are off or unsupported.
 void adviseHugePages(const void* data, std::size_t bytes);
 
+/// Grows the main malloc heap by `reserveBytes` at once and advises huge pages for it, so the
+/// small allocations made afterwards by this thread (ours and the GL driver's: llvmpipe's
+/// buffer objects, vertex arrays and per-frame bin memory) fault 2 MiB at a time and are
+/// kept rather than trimmed and faulted in again. Call once, early in main(), before the
+/// heap holds much. Process-wide (glibc's heap): for applications, never for libraries.
+/// Only advice: without glibc or huge pages it leaves malloc as it is.
+void reserveHugePageHeap(std::size_t reserveBytes);
+
 }  // namespace bumpview::core
