@@ -1,9 +1,11 @@
 #include "renderer/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -58,6 +60,30 @@ struct DrawItem {
     bool autoSelect = false;  ///< Auto mode picks this shape's technique each frame.
     MultiTextureSetup multiTexture;  ///< Active for a MultiTexture shape (renderer/multitexture.h).
 };
+
+/// The order opaque shapes are drawn in (spec/rendering.md "Draw order"): grouped by program,
+/// textures and material, so that consecutive draws share their fragment-stage uniforms.
+/// llvmpipe stores a new fragment state (about 30 KB) in its scene for every draw whose
+/// fragment constants differ from the previous draw's: 10 000 boxes with materials in
+/// traversal order wrote 300 MB per frame. Transparent shapes keep their traversal order
+/// (they are sorted back to front per frame).
+bool drawnBefore(const DrawItem& a, const DrawItem& b) {
+    if (a.transparent || b.transparent) return !a.transparent && b.transparent;
+    const auto state = [](const DrawItem& item) {
+        return std::make_tuple(item.fixedFunction, item.key.bits(), item.diffuseTexture, item.normalMap, item.heightMap,
+                               item.textureMode);
+    };
+    if (state(a) != state(b)) return state(a) < state(b);
+    const auto material = [](const DrawItem& item) {
+        const scene::MaterialInputs& m = item.shape->material;
+        return std::array<float, 18>{static_cast<float>(m.kind), m.diffuseColor.r, m.diffuseColor.g, m.diffuseColor.b,
+                                     m.specularColor.r, m.specularColor.g, m.specularColor.b, m.emissiveColor.r,
+                                     m.emissiveColor.g, m.emissiveColor.b, m.ambientIntensity, m.shininess,
+                                     m.transparency, m.baseColor.r, m.baseColor.g, m.baseColor.b, m.metallic,
+                                     m.roughness};
+    };
+    return material(a) < material(b);
+}
 
 }  // namespace
 
@@ -188,6 +214,7 @@ void Renderer::Impl::prepare() {
         DrawItem item = prepareShape(shape);
         if (item.mesh != nullptr) items.push_back(item);
     }
+    std::stable_sort(items.begin(), items.end(), drawnBefore);
     // Lights beyond the per-shape limit are dropped; say so once per shape node.
     const int headlight = world->navigation.headlight ? 1 : 0;
     for (const scene::ShapeInstance& shape : world->shapes) {
