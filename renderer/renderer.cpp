@@ -347,6 +347,10 @@ void Renderer::Impl::chooseAutoTechniques(const Camera& camera) {
         item.key = key;
         item.program = program(key, chosen);
     }
+    // Items are in draw order (drawnBefore); the choices are reported in the world's shape order,
+    // and shape instances live in one vector, in that order.
+    std::sort(autoChoices.begin(), autoChoices.end(),
+              [](const AutoShapeChoice& a, const AutoShapeChoice& b) { return a.shape < b.shape; });
 }
 
 void Renderer::Impl::computeEyeLights(const DrawItem& item, const glm::dmat4& eyeFromWorld,
