@@ -5,10 +5,12 @@ add_library(bumpview_geometry
   lines.cpp
   mesh_cache.cpp
   node_reading.cpp
+  parallel.cpp
   polygon_soup.cpp
   primitives.cpp
   tangents.cpp
   triangulate.cpp
 )
 add_library(bumpview::geometry ALIAS bumpview_geometry)
-target_link_libraries(bumpview_geometry PUBLIC bumpview::nodes glm::glm PRIVATE bumpview::warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(bumpview_geometry PUBLIC bumpview::nodes glm::glm PRIVATE Threads::Threads bumpview::warnings)

@@ -103,7 +103,7 @@ Attributes readAttributesInto(const BuildContext& context, PolygonSoup& soup, Po
         const auto fallback = [&points] { return boundingBoxTexCoords(points.values); };
         soup.texCoordSets =
             readTexCoordSets(context, context.child("texCoord"), points.values, explicitTexCoordsByPoint, fallback);
-        if (soup.texCoordSets.empty()) soup.texCoordSets.push_back({fallback(), true});
+        if (soup.texCoordSets.empty()) soup.texCoordSets.emplace_back(fallback(), true);
     }
     soup.points = points.values;
     soup.pointStorage = std::move(points.storage);  // keeps the buffer `values` may view
@@ -138,7 +138,7 @@ MeshData buildIndexedFaceSet(const BuildContext& context) {
     soup.normalsByPoint = a.normals && normalsByPoint;
     soup.tangentsByPoint = a.tangents && normalsByPoint;
     soup.colorsByPoint = a.colors && colorsByPoint;
-    soup.cornerPoint.reserve(coordIndex.size());
+    soup.reserveCorners(coordIndex.size());
     if (a.normals && !normalsByPoint) soup.cornerNormal.reserve(coordIndex.size());
     if (a.tangents && !normalsByPoint) soup.cornerTangent.reserve(coordIndex.size());
     if (a.colors && !colorsByPoint) soup.cornerColor.reserve(coordIndex.size());
@@ -194,13 +194,14 @@ MeshData buildComposedSet(const BuildContext& context) {
 
     const bool indexed = type.starts_with("Indexed");
     const nodes::MFInt32& index = context.list<nodes::MFInt32>("index");
-    std::vector<std::int32_t> vertices;  // the vertex stream: point indices
-    if (indexed) {
-        vertices = index;
-    } else {
-        vertices.resize(soup.points.size());
-        for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = static_cast<std::int32_t>(i);
+    // The vertex stream: point indices (a view of `index`, or 0, 1, 2, … in `storage`).
+    std::vector<std::int32_t> storage;
+    if (!indexed) {
+        storage.resize(soup.points.size());
+        for (std::size_t i = 0; i < storage.size(); ++i) storage[i] = static_cast<std::int32_t>(i);
     }
+    std::span<const std::int32_t> vertices = indexed ? std::span<const std::int32_t>{index} : storage;
+    soup.reserveCorners(vertices.size());
 
     FaceChecker checker{context, soup.points, points.valid, indexed ? "index" : "coord"};
     std::size_t face = 0;
@@ -226,7 +227,7 @@ MeshData buildComposedSet(const BuildContext& context) {
     if (type == "TriangleSet" || type == "IndexedTriangleSet" || type == "QuadSet" || type == "IndexedQuadSet") {
         const std::size_t size = type.ends_with("QuadSet") ? 4 : 3;
         std::size_t i = 0;
-        for (; i + size <= vertices.size(); i += size) addFace(std::span{vertices}.subspan(i, size), i);
+        for (; i + size <= vertices.size(); i += size) addFace(vertices.subspan(i, size), i);
         leftover(vertices.size() - i, size == 4 ? "quad" : "triangle");
     } else {
         // Fans and strips: runs given by fanCount/stripCount, or separated by -1.
@@ -256,7 +257,8 @@ MeshData buildComposedSet(const BuildContext& context) {
                 context.warning(std::string{"'"} + (fan ? "fanCount" : "stripCount") + "' needs " +
                                 std::to_string(start) + " vertices but the 'coord' node has " +
                                 std::to_string(vertices.size()) + "; the missing part is skipped");
-                vertices.resize(start, -1);
+                storage.resize(start, -1);
+                vertices = storage;
             }
         }
         for (const auto& [start, length] : runs) {

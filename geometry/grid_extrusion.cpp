@@ -83,7 +83,7 @@ MeshData buildElevationGrid(const BuildContext& context) {
         for (std::size_t j = 0; j < nz; ++j)
             for (std::size_t i = 0; i < nx; ++i) grid[i + j * nx] = {float(i) / float(nx - 1), float(j) / float(nz - 1)};
         soup.texCoordSets = readTexCoordSets(context, context.child("texCoord"), soup.points, true, [&grid] { return grid; });
-        if (soup.texCoordSets.empty()) soup.texCoordSets.push_back({std::move(grid), true});
+        if (soup.texCoordSets.empty()) soup.texCoordSets.emplace_back(std::move(grid), true);
     }
     soup.ccw = context.field<nodes::SFBool>("ccw", true);
     soup.solid = context.field<nodes::SFBool>("solid", true);
@@ -249,7 +249,7 @@ MeshData buildExtrusion(const BuildContext& context) {
         }
         const float size = std::max(high.x - low.x, high.y - low.y);
         for (const glm::vec2& c : crossSection) texCoords.push_back(size > 0.0f ? (c - low) / size : glm::vec2{0.0f});
-        soup.texCoordSets.push_back({std::move(texCoords), false});
+        soup.texCoordSets.emplace_back(std::move(texCoords), false);
     }
 
     for (std::size_t i = 0; i + 1 < ns; ++i) {

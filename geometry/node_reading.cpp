@@ -105,30 +105,31 @@ void addSingleSet(const BuildContext& context, const nodes::Node& texCoord, std:
     const std::string& type = texCoord.type().name();
     if (type == "TextureCoordinate") {
         const nodes::MFVec2f* point = texCoord.find<nodes::MFVec2f>("point");
-        out.push_back({point != nullptr ? *point : std::vector<glm::vec2>{}, explicitByPoint});
+        out.emplace_back(point != nullptr ? std::span<const glm::vec2>{*point} : std::span<const glm::vec2>{},
+                         explicitByPoint);
         return;
     }
     if (type == "TextureCoordinateGenerator") {
         const nodes::SFString* found = texCoord.find<nodes::SFString>("mode");
         const std::string mode = found != nullptr ? *found : std::string{};
         if (mode == "COORD") {
-            TexCoordSet set;
-            set.values.reserve(points.size());
-            for (const glm::vec3& p : points) set.values.emplace_back(p.x, p.y);
-            out.push_back(std::move(set));
+            std::vector<glm::vec2> values;
+            values.reserve(points.size());
+            for (const glm::vec3& p : points) values.emplace_back(p.x, p.y);
+            out.emplace_back(std::move(values), true);
             return;
         }
         if (mode == "SPHERE-LOCAL") {
-            out.push_back({std::vector<glm::vec2>(points.size(), glm::vec2{0.0f}), true, true});
+            out.emplace_back(std::vector<glm::vec2>(points.size(), glm::vec2{0.0f}), true, true);
             return;
         }
         context.sink.warning(texCoord.loc(), "'TextureCoordinateGenerator' mode '" + mode + "' " +
                                                  generatorModeProblem(mode) + "; the default texture mapping is used");
-        out.push_back({fallback(), true});
+        out.emplace_back(fallback(), true);
         return;
     }
     context.warning("texture-coordinate node '" + type + "' is not supported; the default texture mapping is used");
-    out.push_back({fallback(), true});
+    out.emplace_back(fallback(), true);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "geometry/polygon_soup.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -10,6 +12,7 @@
 #include "core/assert.h"
 #include "core/diagnostics.h"
 #include "geometry/limits.h"
+#include "geometry/parallel.h"
 #include "geometry/triangulate.h"
 #include "geometry/vector_math.h"
 
@@ -62,7 +65,8 @@ std::vector<std::uint32_t> triangulatedCorners(const PolygonSoup& soup, std::siz
         }
         triangles += count - 2;
     }
-    std::vector<std::uint32_t> corners(3 * triangles);
+    std::vector<std::uint32_t> corners;
+    resizeForWriting(corners, 3 * triangles);
     std::uint32_t* out = corners.data();
     PolygonTriangulator triangulator;
     std::vector<std::uint32_t> local;
@@ -145,63 +149,89 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
     }
     const std::size_t vertexCount = vertexPoint.size();
 
+    // Threads own ranges of vertices and write only those (parallel.h).
+    const std::size_t parts = partCount(cornerCount);
     std::vector<glm::vec3> normals;
     if (output.normals) {
-        normals.resize(vertexCount);
+        resizeForWriting(normals, vertexCount);
+        std::atomic<bool> lacking{false};
         if (explicitNormals) {
-            for (std::size_t v = 0; v < vertexCount; ++v) {
-                const std::uint32_t p = vertexPoint[v];
-                const glm::vec3 n = p < soup.normals.size() ? soup.normals[p] : glm::vec3{0.0f};
-                normals[v] = isFinite(n) ? normalizeOr(n, glm::vec3{0.0f}) : glm::vec3{0.0f};
-                // A missing normal falls back to the corner's face normal: not per point.
-                if (normals[v] == glm::vec3{0.0f}) return false;
-            }
+            parallelRanges(vertexCount, parts, [&](std::size_t, std::size_t begin, std::size_t end) {
+                for (std::size_t v = begin; v < end; ++v) {
+                    const std::uint32_t p = vertexPoint[v];
+                    const glm::vec3 n = p < soup.normals.size() ? soup.normals[p] : glm::vec3{0.0f};
+                    normals[v] = isFinite(n) ? normalizeOr(n, glm::vec3{0.0f}) : glm::vec3{0.0f};
+                    // A missing normal falls back to the corner's face normal: not per point.
+                    if (normals[v] == glm::vec3{0.0f}) lacking = true;
+                }
+            });
         } else {
             const float orientation = soup.ccw ? 1.0f : -1.0f;
             const std::span<const glm::vec3> points{soup.points};
-            for (std::size_t f = 0; f < faceCount; ++f) {
-                const std::uint32_t start = soup.faceStart[f];
-                const std::uint32_t count = soup.faceStart[f + 1] - start;
-                if (count < 3) continue;
-                const std::span<const std::uint32_t> corners = std::span{soup.cornerPoint}.subspan(start, count);
-                const glm::vec3 n = orientation * glm::vec3{normalizeOr(newellNormal(points, corners), glm::dvec3{0.0})};
-                if (n == glm::vec3{0.0f}) continue;
-                for (std::uint32_t k = 0; k < count; ++k) {
-                    const glm::dvec3 p{points[corners[k]]};
-                    const glm::dvec3 before{points[corners[k == 0 ? count - 1 : k - 1]]};
-                    const glm::dvec3 after{points[corners[k + 1 == count ? 0 : k + 1]]};
-                    normals[vertexOfPoint[corners[k]]] += static_cast<float>(angleBetween(before - p, after - p)) * n;
+            // Every thread visits the faces in order and adds to the vertices it owns, so each
+            // sum is added up in the serial order; a face at a range border is computed twice.
+            parallelRanges(vertexCount, parts, [&](std::size_t, std::size_t begin, std::size_t end) {
+                const auto low = static_cast<std::uint32_t>(begin), width = static_cast<std::uint32_t>(end - begin);
+                for (std::size_t f = 0; f < faceCount; ++f) {
+                    const std::uint32_t start = soup.faceStart[f];
+                    const std::uint32_t count = soup.faceStart[f + 1] - start;
+                    if (count < 3) continue;
+                    const std::span<const std::uint32_t> corners = std::span{soup.cornerPoint}.subspan(start, count);
+                    bool owned = false;
+                    for (std::uint32_t p : corners) owned |= vertexOfPoint[p] - low < width;
+                    if (!owned) continue;
+                    const glm::vec3 n =
+                        orientation * glm::vec3{normalizeOr(newellNormal(points, corners), glm::dvec3{0.0})};
+                    if (n == glm::vec3{0.0f}) continue;
+                    for (std::uint32_t k = 0; k < count; ++k) {
+                        const std::uint32_t v = vertexOfPoint[corners[k]];
+                        if (v - low >= width) continue;
+                        const glm::dvec3 p{points[corners[k]]};
+                        const glm::dvec3 before{points[corners[k == 0 ? count - 1 : k - 1]]};
+                        const glm::dvec3 after{points[corners[k + 1 == count ? 0 : k + 1]]};
+                        normals[v] += static_cast<float>(angleBetween(before - p, after - p)) * n;
+                    }
                 }
-            }
-            for (glm::vec3& n : normals) {
-                n = normalizeOr(n, glm::vec3{0.0f});
-                // No direction at the point: the general path falls back per face.
-                if (n == glm::vec3{0.0f}) return false;
-            }
+                for (std::size_t v = begin; v < end; ++v) {
+                    normals[v] = normalizeOr(normals[v], glm::vec3{0.0f});
+                    // No direction at the point: the general path falls back per face.
+                    if (normals[v] == glm::vec3{0.0f}) lacking = true;
+                }
+            });
         }
+        if (lacking) return false;
     }
 
     // Explicit tangents count only when every used point has one.
     for (std::size_t v = 0; v < vertexCount && withTangents; ++v)
         withTangents = vertexPoint[v] < soup.tangents.size() && isFinite(soup.tangents[vertexPoint[v]]);
 
-    mesh.positions.resize(vertexCount);
-    for (std::size_t v = 0; v < vertexCount; ++v) mesh.positions[v] = soup.points[vertexPoint[v]];
+    resizeForWriting(mesh.positions, vertexCount);
     mesh.normals = std::move(normals);
     mesh.texCoords.assign(setCount, {});
+    for (std::vector<glm::vec2>& out : mesh.texCoords) resizeForWriting(out, vertexCount);
+    std::vector<std::uint8_t> missingInSet(setCount * parts, 0);  // per set and part
+    parallelRanges(vertexCount, parts, [&](std::size_t part, std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) mesh.positions[v] = soup.points[vertexPoint[v]];
+        for (std::size_t s = 0; s < setCount; ++s) {
+            const std::span<const glm::vec2> values = soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values;
+            std::vector<glm::vec2>& out = mesh.texCoords[s];
+            bool missing = false;
+            for (std::size_t v = begin; v < end; ++v) {
+                const std::uint32_t p = vertexPoint[v];
+                const bool valid = p < values.size() && isFinite(values[p]);
+                out[v] = valid ? values[p] : glm::vec2{0.0f};
+                missing |= !valid;
+            }
+            missingInSet[s * parts + part] = missing;
+        }
+    });
     std::vector<std::size_t> missingTexCoords(setCount, 0);
     for (std::size_t s = 0; s < setCount; ++s) {
-        const std::vector<glm::vec2>& values = soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values;
-        std::vector<glm::vec2>& out = mesh.texCoords[s];
-        out.resize(vertexCount);
-        bool missing = false;
-        for (std::size_t v = 0; v < vertexCount; ++v) {
-            const std::uint32_t p = vertexPoint[v];
-            const bool valid = p < values.size() && isFinite(values[p]);
-            out[v] = valid ? values[p] : glm::vec2{0.0f};
-            missing |= !valid;
-        }
-        if (missing) missingTexCoords[s] = cornersWithoutValue(soup, cornerCount, values);
+        const auto first = missingInSet.begin() + static_cast<std::ptrdiff_t>(s * parts);
+        if (std::find(first, first + static_cast<std::ptrdiff_t>(parts), std::uint8_t{1}) != first + static_cast<std::ptrdiff_t>(parts))
+            missingTexCoords[s] = cornersWithoutValue(soup, cornerCount,
+                                                      soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values);
     }
     std::size_t missingColors = 0;
     if (withColors) {
@@ -224,7 +254,11 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
             mesh.tangents[v] = glm::vec4{direction, t.w < 0.0f ? -1.0f : 1.0f};
         }
     }
-    for (std::uint32_t& corner : triangleCorners) corner = vertexOfPoint[soup.cornerPoint[corner]];
+    parallelRanges(triangleCorners.size(), partCount(triangleCorners.size()),
+                   [&](std::size_t, std::size_t begin, std::size_t end) {
+                       for (std::size_t i = begin; i < end; ++i)
+                           triangleCorners[i] = vertexOfPoint[soup.cornerPoint[triangleCorners[i]]];
+                   });
     mesh.indices = std::move(triangleCorners);
 
     reportMissing(sink, loc, nodeName, missingColors, "'color' value", soup.colors.size(), "white is used");
@@ -248,6 +282,13 @@ void generateFromNormalsInto(const PolygonSoup& soup, MeshData& mesh) {
 }
 
 }  // namespace
+
+void PolygonSoup::reserveCorners(std::size_t corners) {
+    cornerPoint.reserve(corners);
+    core::adviseHugePages(cornerPoint.data(), corners * sizeof(std::uint32_t));
+    faceStart.reserve(corners / 3 + 2);
+    core::adviseHugePages(faceStart.data(), (corners / 3 + 2) * sizeof(std::uint32_t));
+}
 
 MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::SourceLoc loc,
                       std::string_view nodeName, core::DiagnosticSink& sink) {

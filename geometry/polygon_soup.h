@@ -20,9 +20,20 @@
 
 namespace bumpview::geometry::detail {
 
-/// One texture-coordinate set of a soup.
+/// One texture-coordinate set of a soup. Move-only: `values` may view `storage`.
 struct TexCoordSet {
-    std::vector<glm::vec2> values;
+    /// Values computed here.
+    TexCoordSet(std::vector<glm::vec2> computed, bool byPoint, bool fromNormals = false)
+        : storage{std::move(computed)}, values{storage}, byPoint{byPoint}, fromNormals{fromNormals} {}
+    /// A view of a TextureCoordinate node's array (no copy).
+    TexCoordSet(std::span<const glm::vec2> viewed, bool byPoint) : values{viewed}, byPoint{byPoint} {}
+    TexCoordSet(TexCoordSet&&) noexcept = default;
+    TexCoordSet& operator=(TexCoordSet&&) noexcept = default;
+    TexCoordSet(const TexCoordSet&) = delete;
+    TexCoordSet& operator=(const TexCoordSet&) = delete;
+
+    std::vector<glm::vec2> storage;
+    std::span<const glm::vec2> values;  ///< `storage` or the node's array.
     /// True: indexed by the corner's point; false: by PolygonSoup::cornerTexCoord.
     bool byPoint = true;
     /// TextureCoordinateGenerator "SPHERE-LOCAL": each vertex gets 0.5 + n.xy / 2 from its
@@ -69,6 +80,8 @@ struct PolygonSoup {
     float creaseAngle = 0.0f;
 
     std::size_t faceCount() const { return faceStart.size() - 1; }
+    /// Reserves room for up to `corners` corners (and as many faces as they can make).
+    void reserveCorners(std::size_t corners);
     void endFace() { faceStart.push_back(static_cast<std::uint32_t>(cornerPoint.size())); }
 };
 

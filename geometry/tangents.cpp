@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <memory>
 
 #include "core/assert.h"
+#include "geometry/parallel.h"
 #include "geometry/vector_math.h"
 
 namespace bumpview::geometry {
@@ -25,11 +28,6 @@ namespace {
 // Relative thresholds: below them a triangle (or its UV image) counts as
 // degenerate. They compare sines of angles, so they do not depend on scale.
 constexpr double kMinSine = 1e-7;
-
-template <class T>
-void duplicateInto(std::vector<T>& values, std::uint32_t from) {
-    if (!values.empty()) values.push_back(values[from]);
-}
 
 /// One triangle's UV-space frame: ∂P/∂s (sign-corrected so it follows +s) and the
 /// double area |e1 × e2|, or sign 0 when the triangle or its UVs are degenerate.
@@ -62,6 +60,16 @@ FaceFrame faceFrame(const MeshData& mesh, const std::vector<glm::vec2>& uv, cons
     return frame;
 }
 
+/// v / |v|, or zero when v is zero or not finite. For a vector made of float
+/// inputs (as the projected triangle tangents are) the squared length cannot
+/// overflow or underflow in double, so no scaling is needed: one square root and
+/// one division instead of normalizeOr's six divisions.
+glm::dvec3 unitOrZero(glm::dvec3 v) {
+    const double length2 = glm::dot(v, v);
+    if (!(length2 > 0.0) || !std::isfinite(length2)) return glm::dvec3{0.0};
+    return v * (1.0 / std::sqrt(length2));
+}
+
 }  // namespace
 
 void generateTangentsInto(MeshData& mesh, std::size_t set) {
@@ -70,86 +78,105 @@ void generateTangentsInto(MeshData& mesh, std::size_t set) {
     BUMPVIEW_ASSERT(set < mesh.texCoords.size() && mesh.texCoords[set].size() == mesh.positions.size(),
                     "geometry::generateTangentsInto(): needs the texture-coordinate set");
     const std::size_t triangleCount = mesh.indices.size() / 3;
-
-    // Pass 1: each triangle's handedness (0: degenerate). Only the sign is kept;
-    // pass 2 recomputes the frame, which is cheaper than storing it.
     const auto originalCount = static_cast<std::uint32_t>(mesh.positions.size());
-    std::vector<std::int8_t> faceSign(triangleCount);
-    std::vector<std::uint8_t> handedness(originalCount, 0);  // bit 0: positive, bit 1: negative
-    bool mixed = false;
-    for (std::size_t t = 0; t < triangleCount; ++t) {
-        const std::uint32_t* index = &mesh.indices[3 * t];
-        const int sign = faceFrame(mesh, mesh.texCoords[set], index).sign;
-        faceSign[t] = static_cast<std::int8_t>(sign);
-        if (sign == 0) continue;
-        const std::uint8_t bit = sign > 0 ? 1 : 2;
-        for (int k = 0; k < 3; ++k) {
-            std::uint8_t& h = handedness[index[k]];
-            h |= bit;
-            mixed |= h == 3;
-        }
-    }
+    const std::vector<glm::vec2>& uv = mesh.texCoords[set];
 
-    // Split vertices used by triangles of both handednesses: the negative side
-    // gets a copy, so w is constant per vertex.
-    mesh.tangents.clear();
-    if (mixed) {
-        constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-        std::vector<std::uint32_t> twin(originalCount, kNone);
-        for (std::uint32_t v = 0; v < originalCount; ++v) {
-            if (handedness[v] != 3) continue;
-            twin[v] = static_cast<std::uint32_t>(mesh.positions.size());
-            duplicateInto(mesh.positions, v);
-            duplicateInto(mesh.normals, v);
-            duplicateInto(mesh.colors, v);
-            for (std::vector<glm::vec2>& coordinates : mesh.texCoords) duplicateInto(coordinates, v);
+    // One pass over the triangles: each triangle's frame is computed once, and its
+    // angle-weighted corner contributions go to the positive sums (the tangents
+    // array, xyz) or to the negative ones, by the triangle's handedness. A vertex
+    // with both is split afterwards: the negative sum goes to its copy. Each
+    // thread owns a range of vertices and adds only to those, visiting the
+    // triangles in order, so every sum is added up in the serial order and the
+    // result does not depend on the thread count. A triangle whose corners have
+    // several owners is computed by each of them.
+    std::vector<std::int8_t> faceSign;
+    detail::resizeForWriting(faceSign, triangleCount);
+    std::vector<std::uint8_t> handedness;  // bit 0: positive, bit 1: negative
+    detail::resizeForWriting(handedness, originalCount);
+    detail::resizeForWriting(mesh.tangents, originalCount);
+    // Most meshes have no negative triangle: calloc's zero pages are then never touched.
+    const std::unique_ptr<glm::vec3[], decltype(&std::free)> negative{
+        static_cast<glm::vec3*>(std::calloc(originalCount + 1u, sizeof(glm::vec3))), &std::free};
+    BUMPVIEW_ASSERT(negative != nullptr, "geometry::generateTangentsInto(): out of memory");
+    const std::uint32_t* indices = mesh.indices.data();
+    detail::parallelRanges(originalCount, detail::partCount(triangleCount), [&](std::size_t, std::size_t begin,
+                                                                                std::size_t end) {
+        const auto low = static_cast<std::uint32_t>(begin), width = static_cast<std::uint32_t>(end - begin);
+        for (std::size_t t = 0; t < triangleCount; ++t) {
+            const std::uint32_t* index = indices + 3 * t;
+            const bool owned[3] = {index[0] - low < width, index[1] - low < width, index[2] - low < width};
+            if (!owned[0] && !owned[1] && !owned[2]) continue;
+            const FaceFrame frame = faceFrame(mesh, uv, index);
+            if (owned[0]) faceSign[t] = static_cast<std::int8_t>(frame.sign);
+            if (frame.sign == 0) continue;
+            // Projected onto the corner's normal plane and normalized (as MikkTSpace does). The
+            // three corner angles share the sine |e1 × e2|, so each is one atan2.
+            const glm::dvec3 e3 = frame.e2 - frame.e1;  // corner 1 to corner 2
+            const double cosines[3] = {glm::dot(frame.e1, frame.e2), -glm::dot(frame.e1, e3), glm::dot(frame.e2, e3)};
+            const std::uint8_t bit = frame.sign > 0 ? 1 : 2;
+            for (int k = 0; k < 3; ++k) {
+                if (!owned[k]) continue;
+                const std::uint32_t v = index[k];
+                handedness[v] |= bit;
+                const double angle = detail::angleFromSineCosine(frame.doubleArea, cosines[k]);
+                const glm::dvec3 n{mesh.normals[v]};
+                const glm::dvec3 projected = frame.tangent - n * glm::dot(n, frame.tangent);
+                const glm::vec3 contribution{angle * unitOrZero(projected)};
+                if (frame.sign > 0) mesh.tangents[v] += glm::vec4{contribution, 0.0f};
+                else negative[v] += contribution;
+            }
         }
+    });
+
+    // Split vertices used by triangles of both handednesses: the copy takes the
+    // negative side, so w is constant per vertex.
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> twin;
+    std::vector<std::uint32_t> twinSource;
+    for (std::uint32_t v = 0; v < originalCount; ++v) {
+        if (handedness[v] != 3) continue;
+        if (twin.empty()) twin.assign(originalCount, kNone);
+        twin[v] = originalCount + static_cast<std::uint32_t>(twinSource.size());
+        twinSource.push_back(v);
+    }
+    if (!twinSource.empty()) {
+        const auto duplicate = [&twinSource](auto& values) {
+            if (values.empty()) return;
+            values.reserve(values.size() + twinSource.size());
+            for (std::uint32_t v : twinSource) values.push_back(values[v]);
+        };
+        duplicate(mesh.positions);
+        duplicate(mesh.normals);
+        duplicate(mesh.colors);
+        for (std::vector<glm::vec2>& coordinates : mesh.texCoords) duplicate(coordinates);
+        mesh.tangents.reserve(originalCount + twinSource.size());
+        for (std::uint32_t v : twinSource) mesh.tangents.emplace_back(negative[v], -1.0f);
         for (std::size_t t = 0; t < triangleCount; ++t) {
             if (faceSign[t] >= 0) continue;
             for (int k = 0; k < 3; ++k) {
                 std::uint32_t& index = mesh.indices[3 * t + k];
-                if (index < originalCount && twin[index] != kNone) index = twin[index];
+                if (twin[index] != kNone) index = twin[index];
             }
         }
     }
-    // The tangents array doubles as the accumulator: xyz sums, w the handedness.
+
+    // Each sum made orthogonal to the normal and normalized.
     const std::size_t vertexCount = mesh.positions.size();
-    mesh.tangents.assign(vertexCount, glm::vec4{0.0f, 0.0f, 0.0f, 1.0f});
-    for (std::uint32_t v = 0; v < originalCount; ++v)
-        if (handedness[v] == 2) mesh.tangents[v].w = -1.0f;
-    for (std::size_t v = originalCount; v < vertexCount; ++v) mesh.tangents[v].w = -1.0f;
-
-    // Pass 2: angle-weighted sum of the triangle tangents, each first projected
-    // onto the corner's normal plane and normalized (as MikkTSpace does). The
-    // three corner angles share the sine |e1 × e2|, so each is one atan2.
-    const std::vector<glm::vec2>& uv = mesh.texCoords[set];
-    for (std::size_t t = 0; t < triangleCount; ++t) {
-        if (faceSign[t] == 0) continue;
-        const std::uint32_t* index = &mesh.indices[3 * t];
-        const FaceFrame frame = faceFrame(mesh, uv, index);
-        const glm::dvec3 e3 = frame.e2 - frame.e1;  // corner 1 to corner 2
-        const double cosines[3] = {glm::dot(frame.e1, frame.e2), -glm::dot(frame.e1, e3), glm::dot(frame.e2, e3)};
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t v = index[k];
-            const double angle = detail::angleFromSineCosine(frame.doubleArea, cosines[k]);
-            const glm::dvec3 n{mesh.normals[v]};
-            const glm::dvec3 projected = frame.tangent - n * glm::dot(n, frame.tangent);
-            glm::vec4& sum = mesh.tangents[v];
-            sum = glm::vec4{glm::vec3{sum} + glm::vec3{angle * normalizeOr(projected, glm::dvec3{0.0})}, sum.w};
+    detail::parallelRanges(vertexCount, detail::partCount(vertexCount), [&](std::size_t, std::size_t begin,
+                                                                            std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) {
+            glm::vec4& tangent = mesh.tangents[v];
+            const bool negativeSide = v >= originalCount || handedness[v] == 2;
+            const glm::vec3 sum = v < originalCount && handedness[v] == 2 ? negative[v] : glm::vec3{tangent};
+            const glm::vec3 n = normalizeOr(mesh.normals[v], glm::vec3{0.0f, 0.0f, 1.0f});
+            const glm::vec3 orthogonal = sum - n * glm::dot(n, sum);
+            // A sum that (nearly) cancels has no direction worth keeping.
+            const float kept = glm::length(orthogonal);
+            glm::vec3 direction = kept > 1e-6f ? orthogonal / kept : perpendicularTangent(n);
+            if (!detail::isFinite(direction)) direction = perpendicularTangent(n);
+            tangent = glm::vec4{direction, negativeSide ? -1.0f : 1.0f};
         }
-    }
-
-    for (std::size_t v = 0; v < vertexCount; ++v) {
-        glm::vec4& tangent = mesh.tangents[v];
-        const glm::vec3 n = normalizeOr(mesh.normals[v], glm::vec3{0.0f, 0.0f, 1.0f});
-        const glm::vec3 sum{tangent};
-        const glm::vec3 orthogonal = sum - n * glm::dot(n, sum);
-        // A sum that (nearly) cancels has no direction worth keeping.
-        const float kept = glm::length(orthogonal);
-        glm::vec3 direction = kept > 1e-6f ? orthogonal / kept : perpendicularTangent(n);
-        if (!detail::isFinite(direction)) direction = perpendicularTangent(n);
-        tangent = glm::vec4{direction, tangent.w};
-    }
+    });
 }
 
 }  // namespace bumpview::geometry

@@ -37,11 +37,12 @@ inline double atanUnit(double r) {
         r = (r - 1.0) / (r + 1.0);
         base = 0.78539816339744831;
     }
-    // Horner form of r·(1 − r²/3 + r⁴/5 − … − r¹⁸/19).
-    constexpr double kInverseOdd[] = {1.0 / 17, 1.0 / 15, 1.0 / 13, 1.0 / 11, 1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1.0};
-    const double r2 = r * r;
-    double series = 1.0 / 19;
-    for (double c : kInverseOdd) series = c - r2 * series;
+    // r·(1 − r²/3 + r⁴/5 − … − r¹⁸/19) in Estrin's form: pairs of terms, then powers
+    // r⁴, r⁸, r¹⁶, so the chain of dependent operations is 5 long instead of Horner's 10.
+    const double x = r * r, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+    const double q0 = 1.0 - x * (1.0 / 3), q1 = 1.0 / 5 - x * (1.0 / 7), q2 = 1.0 / 9 - x * (1.0 / 11),
+                 q3 = 1.0 / 13 - x * (1.0 / 15), q4 = 1.0 / 17 - x * (1.0 / 19);
+    const double series = (q0 + q1 * x2) + (q2 + q3 * x2) * x4 + q4 * x8;
     return base + r * series;
 }
 

@@ -128,7 +128,7 @@ void GridIfs(benchmark::State& state) {
     }
     report(state, triangles);
 }
-BENCHMARK(GridIfs)->ArgName("explicitNormalsAndTexCoords")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(GridIfs)->ArgName("explicitNormalsAndTexCoords")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void IrregularMesh(benchmark::State& state) {
     nodes::Scene scene;
@@ -142,7 +142,7 @@ void IrregularMesh(benchmark::State& state) {
     }
     report(state, triangles);
 }
-BENCHMARK(IrregularMesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(IrregularMesh)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void TangentsOnly(benchmark::State& state) {
     nodes::Scene scene;
@@ -159,7 +159,7 @@ void TangentsOnly(benchmark::State& state) {
     }
     report(state, base.triangleCount());
 }
-BENCHMARK(TangentsOnly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(TangentsOnly)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 /// A parsed world and its first Shape's geometry.
 struct ParsedWorld {

@@ -1,0 +1,26 @@
+#include "geometry/parallel.h"
+
+#include <algorithm>
+#include <thread>
+
+namespace bumpview::geometry::detail {
+
+std::size_t partCount(std::size_t count) {
+    const std::size_t hardware = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+    return std::clamp<std::size_t>(count / kMinItemsPerThread, 1, hardware);
+}
+
+void parallelRanges(std::size_t count, std::size_t parts,
+                    const std::function<void(std::size_t part, std::size_t begin, std::size_t end)>& body) {
+    if (parts <= 1) {
+        body(0, 0, count);
+        return;
+    }
+    std::vector<std::jthread> threads;
+    threads.reserve(parts - 1);
+    for (std::size_t part = 1; part < parts; ++part)
+        threads.emplace_back(body, part, partBegin(count, parts, part), partBegin(count, parts, part + 1));
+    body(0, 0, partBegin(count, parts, 1));
+}
+
+}  // namespace bumpview::geometry::detail
