@@ -1,13 +1,22 @@
 #include "geometry/parallel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
 
 namespace bumpview::geometry::detail {
 
+namespace {
+std::atomic<std::size_t> threadLimit{0};
+}  // namespace
+
+void setThreadLimit(std::size_t limit) { threadLimit = limit; }
+
 std::size_t partCount(std::size_t count) {
-    const std::size_t hardware = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
-    return std::clamp<std::size_t>(count / kMinItemsPerThread, 1, hardware);
+    const std::size_t limit = threadLimit;
+    const std::size_t threads =
+        limit > 0 ? limit : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+    return std::clamp<std::size_t>(count / kMinItemsPerThread, 1, threads);
 }
 
 void parallelRanges(std::size_t count, std::size_t parts,

@@ -16,9 +16,13 @@ namespace bumpview::geometry::detail {
 /// Below this many items per thread a loop runs on the calling thread alone.
 inline constexpr std::size_t kMinItemsPerThread = std::size_t{1} << 16;
 
-/// How many parts `parallelRanges` cuts `count` items into: up to the hardware's
-/// threads (at most 8), so that each part has at least kMinItemsPerThread.
+/// How many parts `parallelRanges` cuts `count` items into: up to the thread limit,
+/// so that each part has at least kMinItemsPerThread.
 std::size_t partCount(std::size_t count);
+
+/// The most threads a loop uses: `limit`, or the hardware's threads (at most 8) when
+/// 0 (the default). Tests set it to compare thread counts; results never depend on it.
+void setThreadLimit(std::size_t limit);
 
 /// Calls body(part, begin, end) for `parts` contiguous ranges that cover [0, count)
 /// in order, part 0 on the calling thread and the others on their own threads, and

@@ -4,6 +4,7 @@ bumpview_add_test(geometry_tests
     grid_extrusion_test.cpp
     indexed_face_set_test.cpp
     mesh_cache_test.cpp
+    parallel_test.cpp
     primitives_test.cpp
     sets_test.cpp
     tangents_test.cpp
