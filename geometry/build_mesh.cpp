@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "geometry/build_context.h"
+#include "geometry/parallel.h"
 #include "geometry/tangents.h"
 #include "geometry/vector_math.h"
 
@@ -51,22 +52,40 @@ glm::vec2 transformed(const glm::mat3& m, glm::vec2 uv) {
 }
 
 /// The last guard: whatever arithmetic did, no NaN or infinity leaves buildMesh.
-std::size_t replaceNonFinite(MeshData& mesh) {
-    std::size_t replaced = 0;
-    auto fix = [&replaced](auto& values, auto fallback) {
-        for (auto& v : values) {
-            if (!detail::isFinite(v)) {
-                v = fallback;
-                ++replaced;
+/// Also sets the mesh's bounds. Vertex ranges are checked on several threads.
+std::size_t replaceNonFiniteAndBound(MeshData& mesh) {
+    const std::size_t vertexCount = mesh.positions.size();
+    const std::size_t parts = detail::partCount(vertexCount);
+    std::vector<std::size_t> replaced(parts, 0);
+    std::vector<glm::vec3> low(parts, glm::vec3{std::numeric_limits<float>::max()});
+    std::vector<glm::vec3> high(parts, glm::vec3{std::numeric_limits<float>::lowest()});
+    detail::parallelRanges(vertexCount, parts, [&](std::size_t part, std::size_t begin, std::size_t end) {
+        auto fix = [&](auto& values, auto fallback) {
+            for (std::size_t v = begin; v < end && v < values.size(); ++v) {
+                if (!detail::isFinite(values[v])) {
+                    values[v] = fallback;
+                    ++replaced[part];
+                }
             }
+        };
+        fix(mesh.positions, glm::vec3{0.0f});
+        fix(mesh.normals, glm::vec3{0.0f, 0.0f, 1.0f});
+        for (auto& set : mesh.texCoords) fix(set, glm::vec2{0.0f});
+        fix(mesh.colors, glm::vec4{1.0f});
+        fix(mesh.tangents, glm::vec4{1.0f, 0.0f, 0.0f, 1.0f});
+        for (std::size_t v = begin; v < end; ++v) {
+            low[part] = glm::min(low[part], mesh.positions[v]);
+            high[part] = glm::max(high[part], mesh.positions[v]);
         }
-    };
-    fix(mesh.positions, glm::vec3{0.0f});
-    fix(mesh.normals, glm::vec3{0.0f, 0.0f, 1.0f});
-    for (auto& set : mesh.texCoords) fix(set, glm::vec2{0.0f});
-    fix(mesh.colors, glm::vec4{1.0f});
-    fix(mesh.tangents, glm::vec4{1.0f, 0.0f, 0.0f, 1.0f});
-    return replaced;
+    });
+    std::size_t total = 0;
+    for (std::size_t part = 0; part < parts; ++part) {
+        total += replaced[part];
+        if (vertexCount == 0) continue;
+        mesh.boundsMin = part == 0 ? low[0] : glm::min(mesh.boundsMin, low[part]);
+        mesh.boundsMax = part == 0 ? high[0] : glm::max(mesh.boundsMax, high[part]);
+    }
+    return total;
 }
 
 }  // namespace
@@ -102,17 +121,9 @@ MeshData buildMesh(const nodes::Node& geometry, const Requirements& requirements
     if (!requirements.colors) mesh.colors.clear();
     if (mesh.texCoords.size() > requirements.texCoordSets || !triangles) mesh.texCoords.resize(triangles ? requirements.texCoordSets : 0);
 
-    if (const std::size_t replaced = replaceNonFinite(mesh); replaced > 0)
+    if (const std::size_t replaced = replaceNonFiniteAndBound(mesh); replaced > 0)
         sink.warning(node->loc(), "'" + node->type().name() + "': " + std::to_string(replaced) +
                                       " vertex values overflowed to non-finite numbers and were replaced");
-    if (!mesh.positions.empty()) {
-        mesh.boundsMin = glm::vec3{std::numeric_limits<float>::max()};
-        mesh.boundsMax = glm::vec3{std::numeric_limits<float>::lowest()};
-        for (const glm::vec3& p : mesh.positions) {
-            mesh.boundsMin = glm::min(mesh.boundsMin, p);
-            mesh.boundsMax = glm::max(mesh.boundsMax, p);
-        }
-    }
     return mesh;
 }
 

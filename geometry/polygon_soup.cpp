@@ -27,6 +27,39 @@ struct Missing {
     void add() { ++count; }
 };
 
+/// A face's unit normal, from the side where it is counter-clockwise, times
+/// `orientation` (±1); zero for a degenerate face. Polygons: Newell's normal; a
+/// triangle: the cross product of its edges from corner 0 (the same vector, fewer
+/// operations).
+glm::vec3 unitFaceNormal(std::span<const glm::vec3> points, std::span<const std::uint32_t> corners, float orientation) {
+    if (corners.size() != 3) return orientation * glm::vec3{normalizeOr(newellNormal(points, corners), glm::dvec3{0.0})};
+    const glm::dvec3 p0{points[corners[0]]};
+    const glm::dvec3 cross = glm::cross(glm::dvec3{points[corners[1]]} - p0, glm::dvec3{points[corners[2]]} - p0);
+    return orientation * glm::vec3{unitOrZero(cross)};
+}
+
+/// The face's angle at each corner (radians), the weights of smooth and crease
+/// normals. A triangle's three angles share the sine |e1 × e2|, so each costs one atan2.
+void cornerAnglesInto(std::span<const glm::vec3> points, std::span<const std::uint32_t> corners, float* angles) {
+    const std::size_t count = corners.size();
+    if (count == 3) {
+        const glm::dvec3 p0{points[corners[0]]};
+        const glm::dvec3 e1 = glm::dvec3{points[corners[1]]} - p0, e2 = glm::dvec3{points[corners[2]]} - p0;
+        const glm::dvec3 e3 = e2 - e1;
+        const double sine = glm::length(glm::cross(e1, e2));
+        angles[0] = static_cast<float>(angleFromSineCosine(sine, glm::dot(e1, e2)));
+        angles[1] = static_cast<float>(angleFromSineCosine(sine, -glm::dot(e1, e3)));
+        angles[2] = static_cast<float>(angleFromSineCosine(sine, glm::dot(e2, e3)));
+        return;
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+        const glm::dvec3 p{points[corners[k]]};
+        const glm::dvec3 before{points[corners[k == 0 ? count - 1 : k - 1]]};
+        const glm::dvec3 after{points[corners[k + 1 == count ? 0 : k + 1]]};
+        angles[k] = static_cast<float>(angleBetween(before - p, after - p));
+    }
+}
+
 /// `values` is a std::vector or std::span of T.
 template <class Values, class T>
 bool lookUp(const Values& values, const std::vector<std::int32_t>& indices, std::size_t corner, T& out) {
@@ -172,6 +205,7 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
             // sum is added up in the serial order; a face at a range border is computed twice.
             parallelRanges(vertexCount, parts, [&](std::size_t, std::size_t begin, std::size_t end) {
                 const auto low = static_cast<std::uint32_t>(begin), width = static_cast<std::uint32_t>(end - begin);
+                std::vector<float> angles;
                 for (std::size_t f = 0; f < faceCount; ++f) {
                     const std::uint32_t start = soup.faceStart[f];
                     const std::uint32_t count = soup.faceStart[f + 1] - start;
@@ -180,16 +214,13 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
                     bool owned = false;
                     for (std::uint32_t p : corners) owned |= vertexOfPoint[p] - low < width;
                     if (!owned) continue;
-                    const glm::vec3 n =
-                        orientation * glm::vec3{normalizeOr(newellNormal(points, corners), glm::dvec3{0.0})};
+                    const glm::vec3 n = unitFaceNormal(points, corners, orientation);
                     if (n == glm::vec3{0.0f}) continue;
+                    angles.resize(count);
+                    cornerAnglesInto(points, corners, angles.data());
                     for (std::uint32_t k = 0; k < count; ++k) {
                         const std::uint32_t v = vertexOfPoint[corners[k]];
-                        if (v - low >= width) continue;
-                        const glm::dvec3 p{points[corners[k]]};
-                        const glm::dvec3 before{points[corners[k == 0 ? count - 1 : k - 1]]};
-                        const glm::dvec3 after{points[corners[k + 1 == count ? 0 : k + 1]]};
-                        normals[v] += static_cast<float>(angleBetween(before - p, after - p)) * n;
+                        if (v - low < width) normals[v] += angles[k] * n;
                     }
                 }
                 for (std::size_t v = begin; v < end; ++v) {
@@ -341,8 +372,7 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
         for (std::size_t f = 0; f < faceNormal.size(); ++f) {
             const std::uint32_t start = soup.faceStart[f];
             const std::uint32_t count = soup.faceStart[f + 1] - start;
-            const glm::dvec3 n = newellNormal(points, std::span{soup.cornerPoint}.subspan(start, count));
-            faceNormal[f] = orientation * glm::vec3{normalizeOr(n, glm::dvec3{0.0})};
+            faceNormal[f] = unitFaceNormal(points, std::span{soup.cornerPoint}.subspan(start, count), orientation);
             for (std::uint32_t c = start; c < start + count; ++c) cornerFace[c] = static_cast<std::uint32_t>(f);
         }
         const bool needSmooth = needComputed && mode != NormalMode::Flat;
@@ -354,12 +384,7 @@ MeshData assembleSoup(const PolygonSoup& soup, const SoupOutput& output, core::S
             for (std::size_t f = 0; f < faceCount; ++f) {
                 const std::uint32_t start = soup.faceStart[f];
                 const std::uint32_t count = soup.faceStart[f + 1] - start;
-                for (std::uint32_t k = 0; k < count; ++k) {
-                    const glm::dvec3 p{points[soup.cornerPoint[start + k]]};
-                    const glm::dvec3 before{points[soup.cornerPoint[start + (k + count - 1) % count]]};
-                    const glm::dvec3 after{points[soup.cornerPoint[start + (k + 1) % count]]};
-                    cornerAngle[start + k] = static_cast<float>(angleBetween(before - p, after - p));
-                }
+                cornerAnglesInto(points, std::span{soup.cornerPoint}.subspan(start, count), &cornerAngle[start]);
             }
             if (mode == NormalMode::Smooth) {
                 pointSum.assign(points.size(), glm::vec3{0.0f});

@@ -60,16 +60,6 @@ FaceFrame faceFrame(const MeshData& mesh, const std::vector<glm::vec2>& uv, cons
     return frame;
 }
 
-/// v / |v|, or zero when v is zero or not finite. For a vector made of float
-/// inputs (as the projected triangle tangents are) the squared length cannot
-/// overflow or underflow in double, so no scaling is needed: one square root and
-/// one division instead of normalizeOr's six divisions.
-glm::dvec3 unitOrZero(glm::dvec3 v) {
-    const double length2 = glm::dot(v, v);
-    if (!(length2 > 0.0) || !std::isfinite(length2)) return glm::dvec3{0.0};
-    return v * (1.0 / std::sqrt(length2));
-}
-
 }  // namespace
 
 void generateTangentsInto(MeshData& mesh, std::size_t set) {
@@ -121,7 +111,7 @@ void generateTangentsInto(MeshData& mesh, std::size_t set) {
                 const double angle = detail::angleFromSineCosine(frame.doubleArea, cosines[k]);
                 const glm::dvec3 n{mesh.normals[v]};
                 const glm::dvec3 projected = frame.tangent - n * glm::dot(n, frame.tangent);
-                const glm::vec3 contribution{angle * unitOrZero(projected)};
+                const glm::vec3 contribution{angle * detail::unitOrZero(projected)};
                 if (frame.sign > 0) mesh.tangents[v] += glm::vec4{contribution, 0.0f};
                 else negative[v] += contribution;
             }

@@ -56,6 +56,17 @@ inline double angleFromSineCosine(double sine, double cosine) {
     return cosine < 0.0 ? kPi - first : first;
 }
 
+/// v / |v|, or zero when v is zero or not finite. Only for vectors built from float
+/// inputs by at most products of two differences (edge cross products, triangle
+/// tangents): their squared length can neither overflow nor underflow in double, so
+/// no scaling is needed (one square root and one division instead of normalizeOr's
+/// six divisions).
+inline glm::dvec3 unitOrZero(glm::dvec3 v) {
+    const double length2 = glm::dot(v, v);
+    if (!(length2 > 0.0) || !std::isfinite(length2)) return glm::dvec3{0.0};
+    return v * (1.0 / std::sqrt(length2));
+}
+
 /// The angle between a and b (radians, [0, π]); 0 when either is zero.
 inline double angleBetween(glm::dvec3 a, glm::dvec3 b) {
     if (a == glm::dvec3{0.0} || b == glm::dvec3{0.0}) return 0.0;
