@@ -39,17 +39,15 @@ glm::vec3 unitFaceNormal(std::span<const glm::vec3> points, std::span<const std:
 }
 
 /// The face's angle at each corner (radians), the weights of smooth and crease
-/// normals. A triangle's three angles share the sine |e1 × e2|, so each costs one atan2.
+/// normals. A triangle's angles share the sine |e1 × e2| and add up to π (triangleAnglesInto).
 void cornerAnglesInto(std::span<const glm::vec3> points, std::span<const std::uint32_t> corners, float* angles) {
     const std::size_t count = corners.size();
     if (count == 3) {
         const glm::dvec3 p0{points[corners[0]]};
         const glm::dvec3 e1 = glm::dvec3{points[corners[1]]} - p0, e2 = glm::dvec3{points[corners[2]]} - p0;
-        const glm::dvec3 e3 = e2 - e1;
-        const double sine = glm::length(glm::cross(e1, e2));
-        angles[0] = static_cast<float>(angleFromSineCosine(sine, glm::dot(e1, e2)));
-        angles[1] = static_cast<float>(angleFromSineCosine(sine, -glm::dot(e1, e3)));
-        angles[2] = static_cast<float>(angleFromSineCosine(sine, glm::dot(e2, e3)));
+        double triangle[3];
+        triangleAnglesInto(e1, e2, glm::length(glm::cross(e1, e2)), triangle);
+        for (int k = 0; k < 3; ++k) angles[k] = static_cast<float>(triangle[k]);
         return;
     }
     for (std::size_t k = 0; k < count; ++k) {

@@ -99,16 +99,16 @@ void generateTangentsInto(MeshData& mesh, std::size_t set) {
             const FaceFrame frame = faceFrame(mesh, uv, index);
             if (owned[0]) faceSign[t] = static_cast<std::int8_t>(frame.sign);
             if (frame.sign == 0) continue;
-            // Projected onto the corner's normal plane and normalized (as MikkTSpace does). The
-            // three corner angles share the sine |e1 × e2|, so each is one atan2.
-            const glm::dvec3 e3 = frame.e2 - frame.e1;  // corner 1 to corner 2
-            const double cosines[3] = {glm::dot(frame.e1, frame.e2), -glm::dot(frame.e1, e3), glm::dot(frame.e2, e3)};
+            // Projected onto the corner's normal plane and normalized (as MikkTSpace does),
+            // weighted by the corner's angle.
+            double angles[3];
+            detail::triangleAnglesInto(frame.e1, frame.e2, frame.doubleArea, angles);
             const std::uint8_t bit = frame.sign > 0 ? 1 : 2;
             for (int k = 0; k < 3; ++k) {
                 if (!owned[k]) continue;
                 const std::uint32_t v = index[k];
                 handedness[v] |= bit;
-                const double angle = detail::angleFromSineCosine(frame.doubleArea, cosines[k]);
+                const double angle = angles[k];
                 const glm::dvec3 n{mesh.normals[v]};
                 const glm::dvec3 projected = frame.tangent - n * glm::dot(n, frame.tangent);
                 const glm::vec3 contribution{angle * detail::unitOrZero(projected)};

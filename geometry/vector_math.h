@@ -2,6 +2,7 @@
 
 // Small numeric helpers shared by the geometry sources (not part of the public API).
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -54,6 +55,17 @@ inline double angleFromSineCosine(double sine, double cosine) {
     if (!(sine > 0.0 || x > 0.0) || !std::isfinite(sine) || !std::isfinite(x)) return 0.0;
     const double first = sine <= x ? atanUnit(sine / x) : kPi / 2.0 - atanUnit(x / sine);
     return cosine < 0.0 ? kPi - first : first;
+}
+
+/// The angles (radians) at corners 0, 1, 2 of the triangle with edges e1 = p1 − p0 and
+/// e2 = p2 − p0, given its sine term |e1 × e2|: two by angleFromSineCosine and, when the
+/// triangle has an area, the third as π minus them (they add up to π; error < 1e-9 rad).
+inline void triangleAnglesInto(glm::dvec3 e1, glm::dvec3 e2, double sine, double angles[3]) {
+    constexpr double kPi = 3.14159265358979324;
+    const glm::dvec3 e3 = e2 - e1;  // corner 1 to corner 2
+    angles[0] = angleFromSineCosine(sine, glm::dot(e1, e2));
+    angles[1] = angleFromSineCosine(sine, -glm::dot(e1, e3));
+    angles[2] = sine > 0.0 ? std::max(kPi - angles[0] - angles[1], 0.0) : angleFromSineCosine(sine, glm::dot(e2, e3));
 }
 
 /// v / |v|, or zero when v is zero or not finite. Only for vectors built from float
