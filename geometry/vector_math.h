@@ -2,6 +2,7 @@
 
 // Small numeric helpers shared by the geometry sources (not part of the public API).
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -37,11 +38,12 @@ inline double atanUnit(double r) {
         r = (r - 1.0) / (r + 1.0);
         base = 0.78539816339744831;
     }
-    // Horner form of r·(1 − r²/3 + r⁴/5 − … − r¹⁸/19).
-    constexpr double kInverseOdd[] = {1.0 / 17, 1.0 / 15, 1.0 / 13, 1.0 / 11, 1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1.0};
-    const double r2 = r * r;
-    double series = 1.0 / 19;
-    for (double c : kInverseOdd) series = c - r2 * series;
+    // r·(1 − r²/3 + r⁴/5 − … − r¹⁸/19) in Estrin's form: pairs of terms, then powers
+    // r⁴, r⁸, r¹⁶, so the chain of dependent operations is 5 long instead of Horner's 10.
+    const double x = r * r, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+    const double q0 = 1.0 - x * (1.0 / 3), q1 = 1.0 / 5 - x * (1.0 / 7), q2 = 1.0 / 9 - x * (1.0 / 11),
+                 q3 = 1.0 / 13 - x * (1.0 / 15), q4 = 1.0 / 17 - x * (1.0 / 19);
+    const double series = (q0 + q1 * x2) + (q2 + q3 * x2) * x4 + q4 * x8;
     return base + r * series;
 }
 
@@ -53,6 +55,28 @@ inline double angleFromSineCosine(double sine, double cosine) {
     if (!(sine > 0.0 || x > 0.0) || !std::isfinite(sine) || !std::isfinite(x)) return 0.0;
     const double first = sine <= x ? atanUnit(sine / x) : kPi / 2.0 - atanUnit(x / sine);
     return cosine < 0.0 ? kPi - first : first;
+}
+
+/// The angles (radians) at corners 0, 1, 2 of the triangle with edges e1 = p1 − p0 and
+/// e2 = p2 − p0, given its sine term |e1 × e2|: two by angleFromSineCosine and, when the
+/// triangle has an area, the third as π minus them (they add up to π; error < 1e-9 rad).
+inline void triangleAnglesInto(glm::dvec3 e1, glm::dvec3 e2, double sine, double angles[3]) {
+    constexpr double kPi = 3.14159265358979324;
+    const glm::dvec3 e3 = e2 - e1;  // corner 1 to corner 2
+    angles[0] = angleFromSineCosine(sine, glm::dot(e1, e2));
+    angles[1] = angleFromSineCosine(sine, -glm::dot(e1, e3));
+    angles[2] = sine > 0.0 ? std::max(kPi - angles[0] - angles[1], 0.0) : angleFromSineCosine(sine, glm::dot(e2, e3));
+}
+
+/// v / |v|, or zero when v is zero or not finite. Only for vectors built from float
+/// inputs by at most products of two differences (edge cross products, triangle
+/// tangents): their squared length can neither overflow nor underflow in double, so
+/// no scaling is needed (one square root and one division instead of normalizeOr's
+/// six divisions).
+inline glm::dvec3 unitOrZero(glm::dvec3 v) {
+    const double length2 = glm::dot(v, v);
+    if (!(length2 > 0.0) || !std::isfinite(length2)) return glm::dvec3{0.0};
+    return v * (1.0 / std::sqrt(length2));
 }
 
 /// The angle between a and b (radians, [0, π]); 0 when either is zero.
