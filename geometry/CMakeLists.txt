@@ -7,6 +7,7 @@ add_library(bumpview_geometry
   node_reading.cpp
   polygon_soup.cpp
   primitives.cpp
+  subdivide.cpp
   tangents.cpp
   triangulate.cpp
 )

@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "geometry/build_context.h"
+#include "geometry/limits.h"
+#include "geometry/subdivide.h"
 #include "geometry/tangents.h"
 #include "geometry/vector_math.h"
 
@@ -105,6 +107,11 @@ MeshData buildMesh(const nodes::Node& geometry, const Requirements& requirements
     if (const std::size_t replaced = replaceNonFinite(mesh); replaced > 0)
         sink.warning(node->loc(), "'" + node->type().name() + "': " + std::to_string(replaced) +
                                       " vertex values overflowed to non-finite numbers and were replaced");
+    if (requirements.maxPatchTexCoordLength > 0.0f) {
+        scaleTangentsByTexCoordDensityInto(mesh, requirements.tangentSet);
+        subdivideForTexCoordLengthInto(mesh, requirements.tangentSet, requirements.maxPatchTexCoordLength,
+                                       kMaxSubdividedTriangles);
+    }
     if (!mesh.positions.empty()) {
         mesh.boundsMin = glm::vec3{std::numeric_limits<float>::max()};
         mesh.boundsMax = glm::vec3{std::numeric_limits<float>::lowest()};

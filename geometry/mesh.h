@@ -25,6 +25,11 @@ struct Requirements {
     /// the coordinates before tangents are built. Missing entries are identity.
     std::vector<glm::mat3> texCoordTransforms;
     bool colors = true;
+    /// > 0: triangles are split (geometry/subdivide.h) until no edge spans more than this
+    /// length in set `tangentSet`, within kMaxSubdividedTriangles (the displace technique's
+    /// tessellation patches; spec/techniques.md "displace"), and each tangent's length
+    /// becomes the object units per texture unit at its vertex. 0: as built.
+    float maxPatchTexCoordLength = 0.0f;
     bool operator==(const Requirements&) const = default;
 };
 
@@ -36,7 +41,7 @@ struct MeshData {
     std::vector<glm::vec3> normals;                  ///< Empty when not required.
     std::vector<std::vector<glm::vec2>> texCoords;   ///< One array per coordinate set.
     std::vector<glm::vec4> colors;                   ///< RGBA; empty when the geometry has none.
-    std::vector<glm::vec4> tangents;                 ///< xyz + w = ±1 (B = w·cross(N, T)); empty unless required.
+    std::vector<glm::vec4> tangents;                 ///< xyz (unit, but see maxPatchTexCoordLength) + w = ±1 (B = w·cross(N, T)); empty unless required.
     std::vector<std::uint32_t> indices;
     bool solid = true;                               ///< False: render both sides (two-sided lighting).
     glm::vec3 boundsMin{0.0f};

@@ -6,6 +6,7 @@ bumpview_add_test(geometry_tests
     mesh_cache_test.cpp
     primitives_test.cpp
     sets_test.cpp
+    subdivide_test.cpp
     tangents_test.cpp
     texture_generator_test.cpp
   LIBRARIES bumpview::geometry)
