@@ -1,4 +1,6 @@
-// "displace": true displacement by tessellation (GL 4.0). Each triangle is a patch
+// "displace": true displacement by tessellation (GL 4.0). Geometry splits the mesh into
+// patches of at most kPatchTexCoordLength and gives each vertex its object units per
+// texture unit (as the tangent's length); each triangle is a patch
 // (renderer/shaders/displace.tesc.glsl chooses the levels from the screen size, the
 // height scale and the texture's resolution), and every generated vertex is moved
 // along the normal to the height field's surface (displace.tese.glsl), with the same
@@ -16,12 +18,24 @@ namespace bumpview::renderer {
 
 namespace {
 
+// Patches longer than this in texture units are split on the CPU first: GL caps an
+// edge at 64 segments (displace.tesc.glsl), and 64 segments per 1/16 of the texture
+// still give one segment per texel of a 1024-texel map.
+constexpr float kPatchTexCoordLength = 1.0f / 16.0f;
+
 constexpr std::string_view kVertexHooks = R"glsl(
 out vec3 vLocalPosition;
 out vec3 vLocalNormal;
+out float vUnitsPerUV;
 void bumpVertex() {
     vLocalPosition = inPosition;
     vLocalNormal = inNormal;
+#ifdef HAS_TANGENTS
+    // geometry gives the displace mesh tangents as long as its object units per texture unit.
+    vUnitsPerUV = length(inTangent.xyz);
+#else
+    vUnitsPerUV = 1.0;
+#endif
 }
 )glsl";
 
@@ -47,6 +61,7 @@ public:
         base.tangents = true;
         base.tangentSet = shape.bump.texCoordSet;
         if (base.texCoordSets <= shape.bump.texCoordSet) base.texCoordSets = shape.bump.texCoordSet + 1;
+        base.maxPatchTexCoordLength = kPatchTexCoordLength;
         return base;
     }
 

@@ -13,6 +13,7 @@ in vec4 vEyeTangent[];
 in vec3 vEyeBitangent[];
 in vec3 vLocalPosition[];
 in vec3 vLocalNormal[];
+in float vUnitsPerUV[];
 
 out vec3 tcEyeNormal[];
 out vec4 tcColor[];
@@ -22,9 +23,7 @@ out vec4 tcEyeTangent[];
 out vec3 tcEyeBitangent[];
 out vec3 tcLocalPosition[];
 out vec3 tcLocalNormal[];
-// Object units per texture-coordinate unit along edge 0 (v1–v2), 1 (v2–v0), 2 (v0–v1):
-// heightMapScale is in texture units (spec/extension.md §3.3), the displacement in object units.
-patch out vec3 tcEdgeUnitsPerUV;
+out float tcUnitsPerUV[];
 
 uniform vec2 displaceViewport;  // pixels
 uniform float bumpHeightScale;
@@ -33,8 +32,9 @@ uniform sampler2D bumpHeightMap;
 
 // The largest level used (GL guarantees at least 64).
 #define DISPLACE_MAX_LEVEL 64.0
-// Target length of one tessellated segment on screen.
-#define DISPLACE_PIXELS_PER_SEGMENT 4.0
+// Target length of one tessellated segment on screen: a height step crossing the lattice
+// is drawn as a staircase with teeth this long (spec/techniques.md "displace").
+#define DISPLACE_PIXELS_PER_SEGMENT 1.0
 
 vec2 toPixels(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * displaceViewport; }
 
@@ -45,11 +45,6 @@ float heightTexels() {
     ivec2 size = textureSize(bumpNormalMap, 0);
 #endif
     return float(max(size.x, size.y));
-}
-
-float unitsPerUV(int a, int b, float fallback) {
-    float uvLength = length(vBumpUV[a] - vBumpUV[b]);
-    return uvLength > 1e-8 ? length(vLocalPosition[a] - vLocalPosition[b]) / uvLength : fallback;
 }
 
 // Segments for the edge a–b: enough for DISPLACE_PIXELS_PER_SEGMENT on screen, never
@@ -79,6 +74,7 @@ void main() {
     tcEyeBitangent[gl_InvocationID] = vEyeBitangent[gl_InvocationID];
     tcLocalPosition[gl_InvocationID] = vLocalPosition[gl_InvocationID];
     tcLocalNormal[gl_InvocationID] = vLocalNormal[gl_InvocationID];
+    tcUnitsPerUV[gl_InvocationID] = vUnitsPerUV[gl_InvocationID];
     if (gl_InvocationID == 0) {
         float outer0 = edgeLevel(1, 2);
         float outer1 = edgeLevel(2, 0);
@@ -87,10 +83,5 @@ void main() {
         gl_TessLevelOuter[1] = outer1;
         gl_TessLevelOuter[2] = outer2;
         gl_TessLevelInner[0] = max(outer0, max(outer1, outer2));
-        // Degenerate texture coordinates on an edge: the triangle's area ratio instead.
-        float uvArea = abs(determinant(mat2(vBumpUV[1] - vBumpUV[0], vBumpUV[2] - vBumpUV[0])));
-        float area = length(cross(vLocalPosition[1] - vLocalPosition[0], vLocalPosition[2] - vLocalPosition[0]));
-        float fallback = uvArea > 1e-12 ? sqrt(area / uvArea) : 1.0;
-        tcEdgeUnitsPerUV = vec3(unitsPerUV(1, 2, fallback), unitsPerUV(2, 0, fallback), unitsPerUV(0, 1, fallback));
     }
 }

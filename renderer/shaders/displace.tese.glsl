@@ -2,7 +2,9 @@
 // the surface normal to the height field's surface: with the polygon at A = 1 and
 // depth (1 − A)·s below it (spec/extension.md §3.2–3.3, the parallax techniques'
 // convention), P' = P − normalize(N)·(1 − A(uv))·s·k, k = object units per texture
-// unit. The outputs are the surface vertex stage's, interpolated, so the fragment
+// unit, a per-vertex value (geometry's tangent length) interpolated: every patch that
+// shares a vertex or an edge computes the same k there, so no crack opens between them
+// (a per-patch k did: pinholes at the vertices of a sphere). The outputs are the surface vertex stage's, interpolated, so the fragment
 // stage shades as for "normal" (the normal map perturbs the interpolated normal).
 layout(triangles, equal_spacing, ccw) in;
 
@@ -14,7 +16,7 @@ in vec4 tcEyeTangent[];
 in vec3 tcEyeBitangent[];
 in vec3 tcLocalPosition[];
 in vec3 tcLocalNormal[];
-patch in vec3 tcEdgeUnitsPerUV;
+in float tcUnitsPerUV[];
 
 out vec3 vEyePosition;
 out vec3 vEyeNormal;
@@ -47,21 +49,7 @@ void main() {
     vec3 position = INTERPOLATE(tcLocalPosition);
     vec3 normal = INTERPOLATE(tcLocalNormal);
     vec2 uv = INTERPOLATE(tcBumpUV);
-    // k blended from the edges so that a point on an edge uses that edge's value only
-    // (weights w_a·w_b vanish on the other two edges); at a corner, the mean of the two
-    // edges meeting there.
-    vec3 edgeWeights = vec3(w.y * w.z, w.z * w.x, w.x * w.y);
-    float weightSum = edgeWeights.x + edgeWeights.y + edgeWeights.z;
-    float k;
-    if (weightSum > 1e-12) {
-        k = dot(edgeWeights, tcEdgeUnitsPerUV) / weightSum;
-    } else if (w.x > 0.5) {
-        k = 0.5 * (tcEdgeUnitsPerUV.y + tcEdgeUnitsPerUV.z);
-    } else if (w.y > 0.5) {
-        k = 0.5 * (tcEdgeUnitsPerUV.x + tcEdgeUnitsPerUV.z);
-    } else {
-        k = 0.5 * (tcEdgeUnitsPerUV.x + tcEdgeUnitsPerUV.y);
-    }
+    float k = INTERPOLATE(tcUnitsPerUV);
     float normalLength = length(normal);
     vec3 direction = normalLength > 1e-20 ? normal / normalLength : vec3(0.0);
     float depth = (1.0 - clamp(displaceHeight(uv), 0.0, 1.0)) * bumpHeightScale * k;
