@@ -111,7 +111,8 @@ void subdivideForTexCoordLengthInto(MeshData& mesh, std::size_t set, float maxLe
                 if (!mesh.normals.empty())
                     out.normals.push_back(detail::normalizeOr(
                         blend(mesh.normals[a], mesh.normals[b], mesh.normals[c], w), mesh.normals[a]));
-                if (!mesh.colors.empty()) out.colors.push_back(blend(mesh.colors[a], mesh.colors[b], mesh.colors[c], w));
+                if (!mesh.colors.empty())
+                    out.colors.push_back(blend(mesh.colors[a], mesh.colors[b], mesh.colors[c], w));
                 if (!mesh.tangents.empty()) {
                     const glm::vec4 ta = mesh.tangents[a], tb = mesh.tangents[b], tc = mesh.tangents[c];
                     const glm::vec4 blended = blend(ta, tb, tc, w);

@@ -4,8 +4,9 @@
 // convention), P' = P − normalize(N)·(1 − A(uv))·s·k, k = object units per texture
 // unit, a per-vertex value (geometry's tangent length) interpolated: every patch that
 // shares a vertex or an edge computes the same k there, so no crack opens between them
-// (a per-patch k did: pinholes at the vertices of a sphere). The outputs are the surface vertex stage's, interpolated, so the fragment
-// stage shades as for "normal" (the normal map perturbs the interpolated normal).
+// (a per-patch k did: pinholes at the vertices of a sphere). The outputs are the surface
+// vertex stage's, interpolated, so the fragment stage shades as for "normal" (the normal
+// map perturbs the interpolated normal).
 layout(triangles, equal_spacing, ccw) in;
 
 in vec3 tcEyeNormal[];
