@@ -8,6 +8,7 @@ add_library(bumpview_geometry
   parallel.cpp
   polygon_soup.cpp
   primitives.cpp
+  subdivide.cpp
   tangents.cpp
   triangulate.cpp
 )

@@ -4,7 +4,9 @@
 #include <limits>
 
 #include "geometry/build_context.h"
+#include "geometry/limits.h"
 #include "geometry/parallel.h"
+#include "geometry/subdivide.h"
 #include "geometry/tangents.h"
 #include "geometry/vector_math.h"
 
@@ -124,6 +126,12 @@ MeshData buildMesh(const nodes::Node& geometry, const Requirements& requirements
     if (const std::size_t replaced = replaceNonFiniteAndBound(mesh); replaced > 0)
         sink.warning(node->loc(), "'" + node->type().name() + "': " + std::to_string(replaced) +
                                       " vertex values overflowed to non-finite numbers and were replaced");
+    // Subdivided points interpolate the triangles' corners, so the bounds computed above hold.
+    if (requirements.maxPatchTexCoordLength > 0.0f) {
+        scaleTangentsByTexCoordDensityInto(mesh, requirements.tangentSet);
+        subdivideForTexCoordLengthInto(mesh, requirements.tangentSet, requirements.maxPatchTexCoordLength,
+                                       kMaxSubdividedTriangles);
+    }
     return mesh;
 }
 
