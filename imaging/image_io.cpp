@@ -1,6 +1,9 @@
 #include "imaging/image_io.h"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
+#include <fstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -86,6 +89,61 @@ OIIO::ImageSpec unassociatedAlphaConfig() {
     return config;
 }
 
+// The formats bumpview reads, recognised by their first bytes (spec/imaging.md, "Formats").
+// Naming the reader keeps OpenImageIO from trying each of its ~30 readers (DICOM, FFmpeg,
+// RAW, ...) on bytes that are no image: that is attack surface, and slow (a text file took
+// seconds while the DICOM reader loaded its dictionary). Targa has no signature and goes by
+// the file name's extension.
+constexpr std::size_t kSignatureBytes = 12;
+constexpr std::string_view kFormatList = "PNG, JPEG, GIF, BMP, TIFF, PNM, HDR, OpenEXR, DDS, WebP or Targa";
+
+std::optional<std::string_view> readerFor(std::span<const std::byte> head, std::string_view name) {
+    const auto startsWith = [&](std::string_view magic, std::size_t offset = 0) {
+        return head.size() >= offset + magic.size() && std::memcmp(head.data() + offset, magic.data(), magic.size()) == 0;
+    };
+    if (startsWith("\x89PNG\r\n\x1a\n")) return "png";
+    if (startsWith("\xff\xd8\xff")) return "jpeg";
+    if (startsWith("GIF87a") || startsWith("GIF89a")) return "gif";
+    if (startsWith("BM")) return "bmp";
+    if (startsWith(std::string_view{"II*\0", 4}) || startsWith(std::string_view{"MM\0*", 4})) return "tiff";
+    if (head.size() >= 3 && startsWith("P") && std::to_integer<char>(head[1]) >= '1' && std::to_integer<char>(head[1]) <= '6' &&
+        std::strchr(" \t\r\n", std::to_integer<char>(head[2])) != nullptr)
+        return "pnm";
+    if (startsWith("#?RADIANCE") || startsWith("#?RGBE")) return "hdr";
+    if (startsWith("\x76\x2f\x31\x01")) return "openexr";
+    if (startsWith("DDS ")) return "dds";
+    if (startsWith("RIFF") && startsWith("WEBP", 8)) return "webp";
+    std::string extension{std::filesystem::path{name}.extension().string()};
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c); });
+    if (extension == ".tga" || extension == ".tpic") return "targa";
+    return std::nullopt;
+}
+
+// Opens `name` with exactly the reader of `format`, through `proxy` when given (memory).
+std::unique_ptr<OIIO::ImageInput> openWith(std::string_view format, const std::string& name,
+                                           OIIO::Filesystem::IOProxy* proxy, std::string& reason) {
+    OIIO::ImageSpec config = unassociatedAlphaConfig();
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::create(format, false, &config);
+    if (!input) {
+        reason = firstLine(OIIO::geterror());
+        return nullptr;
+    }
+    // OpenImageIO 2.4's readers take the proxy from the config's "oiio:ioproxy" in open().
+    if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    if (proxy && !input->set_ioproxy(proxy)) {
+        reason = "the " + std::string{format} + " reader cannot read from memory";
+        return nullptr;
+    }
+    OIIO::ImageSpec spec;
+    if (!input->open(name, spec, config)) {
+        reason = firstLine(input->geterror());
+        OIIO::geterror();
+        return nullptr;
+    }
+    return input;
+}
+
 }  // namespace
 
 std::optional<Image> loadImage(const std::filesystem::path& path, core::DiagnosticSink& sink, core::SourceLoc where,
@@ -106,10 +164,19 @@ std::optional<Image> loadImage(const std::filesystem::path& path, core::Diagnost
         fail(sink, where, name, "file is empty");
         return std::nullopt;
     }
-    const OIIO::ImageSpec config = unassociatedAlphaConfig();
-    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(name, &config);
+    std::array<std::byte, kSignatureBytes> head{};
+    std::ifstream file{path, std::ios::binary};
+    file.read(reinterpret_cast<char*>(head.data()), head.size());
+    const std::optional<std::string_view> format =
+        readerFor(std::span{head.data(), static_cast<std::size_t>(file.gcount())}, name);
+    if (!format) {
+        fail(sink, where, name, "not a readable image file (not a " + std::string{kFormatList} + " file)");
+        return std::nullopt;
+    }
+    std::string reason;
+    std::unique_ptr<OIIO::ImageInput> input = openWith(*format, name, nullptr, reason);
     if (!input) {
-        fail(sink, where, name, "not a readable image file (" + firstLine(OIIO::geterror()) + ")");
+        fail(sink, where, name, "not a readable image file (" + reason + ")");
         return std::nullopt;
     }
     return readOpened(*input, name, sink, where, limits);
@@ -121,16 +188,17 @@ std::optional<Image> decodeImage(std::span<const std::byte> bytes, std::string_v
         fail(sink, where, displayName, "file is empty");
         return std::nullopt;
     }
-    // OpenImageIO picks the reader from the name's extension and, when that
-    // reader refuses the bytes, tries every reader that accepts an IOProxy.
+    const std::optional<std::string_view> format =
+        readerFor(bytes.first(std::min(bytes.size(), kSignatureBytes)), displayName);
+    if (!format) {
+        fail(sink, where, displayName, "not a readable image file (not a " + std::string{kFormatList} + " file)");
+        return std::nullopt;
+    }
     OIIO::Filesystem::IOMemReader reader{bytes.data(), bytes.size()};
-    // With a config, OpenImageIO 2.4 takes the proxy from the config's "oiio:ioproxy", not from the argument.
-    OIIO::ImageSpec config = unassociatedAlphaConfig();
-    void* proxy = &reader;
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open("memory.png", &config, &reader);
+    std::string reason;
+    std::unique_ptr<OIIO::ImageInput> input = openWith(*format, std::string{displayName}, &reader, reason);
     if (!input) {
-        fail(sink, where, displayName, "not a readable image file (" + firstLine(OIIO::geterror()) + ")");
+        fail(sink, where, displayName, "not a readable image file (" + reason + ")");
         return std::nullopt;
     }
     return readOpened(*input, displayName, sink, where, limits);

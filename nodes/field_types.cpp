@@ -16,7 +16,7 @@ constexpr std::array<std::string_view, kFieldTypeCount> kNames = {
 template <std::size_t... I>
 FieldValue defaultFor(std::size_t index, std::index_sequence<I...>) {
     FieldValue result;
-    ((index == I ? (result.emplace<I>(), true) : false) || ...);
+    (void)((index == I ? (result.emplace<I>(), true) : false) || ...);
     return result;
 }
 }  // namespace

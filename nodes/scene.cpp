@@ -36,8 +36,9 @@ void* Scene::HugePageMemory::do_allocate(std::size_t bytes, std::size_t alignmen
     return p;
 }
 
-void Scene::HugePageMemory::do_deallocate(void* p, std::size_t bytes, std::size_t alignment) {
-    ::operator delete(p, bytes, std::align_val_t{alignment});
+// Unsized: clang does not declare sized deallocation unless -fsized-deallocation is given.
+void Scene::HugePageMemory::do_deallocate(void* p, std::size_t /*bytes*/, std::size_t alignment) {
+    ::operator delete(p, std::align_val_t{alignment});
 }
 
 Node* Scene::findDef(std::string_view name) const {

@@ -4,8 +4,6 @@ get_filename_component(BUMPVIEW_DEFAULT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../sha
 set(BUMPVIEW_CORPUS_DIR "${BUMPVIEW_DEFAULT_CORPUS_DIR}" CACHE PATH "folder of the shared corpus (MANIFEST.tsv)")
 
 # One executable per module; each test file is listed in its module's folder.
-set(BUMPVIEW_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH
-    "The shared corpus of real worlds (read-only); set it when the checkout is not beside 'shared'")
 function(bumpview_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

@@ -18,7 +18,7 @@ function(bumpview_add_fuzzer name)
   add_test(NAME fuzz_smoke.${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:${name}> ${BUMPVIEW_FUZZ_SMOKE_SECONDS})
   set_tests_properties(fuzz_smoke.${name} PROPERTIES LABELS fuzz
-                       ENVIRONMENT "BUMPVIEW_CORPUS_DIR=${PROJECT_SOURCE_DIR}/../shared/corpus")
+                       ENVIRONMENT "BUMPVIEW_CORPUS_DIR=${BUMPVIEW_CORPUS_DIR}")
 endfunction()
 
 bumpview_add_fuzzer(classic_fuzzer LIBRARIES bumpview::parser)

@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -152,7 +155,40 @@ TEST_F(ImageIoTest, TextFileNamedPng) {
     core::DiagnosticList list;
     EXPECT_FALSE(loadImage(path, list, where()));
     EXPECT_EQ(only(list), "scene.wrl:2:1: error: cannot read image '" + path.string() +
-                              "': not a readable image file (not a PNG file)");
+                              "': not a readable image file (not a PNG, JPEG, GIF, BMP, TIFF, PNM, HDR, OpenEXR, DDS, "
+                              "WebP or Targa file)");
+}
+
+// The image fuzzer's seeds: a 12x9 image in each format the signature check names (spec/imaging.md).
+TEST_F(ImageIoTest, EveryRecognisedFormatLoadsFromFileAndMemory) {
+    const fs::path seeds = fs::path{BUMPVIEW_SOURCE_DIR} / "tests/fuzz/seeds/image_fuzzer";
+    for (const char* name : {"grey8.png", "grey16.png", "grey_alpha.png", "rgb_interlaced.png", "rgba.png",
+                             "palette_trns.png", "rgb.jpg", "rgb_progressive.jpg", "grey.jpg", "palette.gif", "rgb.bmp",
+                             "rgba.tga", "rgb.ppm", "rgb.tif"}) {
+        SCOPED_TRACE(name);
+        core::DiagnosticList list;
+        const std::optional<Image> loaded = loadImage(seeds / name, list, where());
+        ASSERT_TRUE(loaded.has_value()) << (list.all().empty() ? "" : core::formatDiagnostic(list.all().front(), sources_));
+        EXPECT_EQ(loaded->width(), 12);
+        EXPECT_EQ(loaded->height(), 9);
+        std::ifstream in{seeds / name, std::ios::binary};
+        const std::string bytes{std::istreambuf_iterator<char>{in}, {}};
+        const std::optional<Image> decoded =
+            decodeImage(std::as_bytes(std::span{bytes.data(), bytes.size()}), name, list, where());
+        ASSERT_TRUE(decoded.has_value()) << (list.all().empty() ? "" : core::formatDiagnostic(list.all().front(), sources_));
+        EXPECT_EQ(decoded->pixels().size(), loaded->pixels().size());
+        EXPECT_TRUE(list.all().empty());
+    }
+}
+
+// A file whose bytes match no signature is refused without handing it to any reader, whatever its name says.
+TEST_F(ImageIoTest, UnrecognisedBytesAreRefusedWhateverTheExtension) {
+    for (const char* name : {"text.jpg", "text.exr", "text.dcm", "text"}) {
+        const fs::path path = write(name, "P7 is not a PNM image, and GIF88 no GIF\n");
+        core::DiagnosticList list;
+        EXPECT_FALSE(loadImage(path, list, where()));
+        EXPECT_NE(only(list).find("not a readable image file (not a PNG, JPEG"), std::string::npos) << name;
+    }
 }
 
 TEST_F(ImageIoTest, TruncatedPixelData) {
