@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -144,6 +145,25 @@ std::unique_ptr<OIIO::ImageInput> openWith(std::string_view format, const std::s
     return input;
 }
 
+// Opens and reads with the one reader. OpenImageIO's readers can throw on malformed files
+// (the GIF reader threw std::length_error on a fuzzed header): that is a corrupt image too.
+std::optional<Image> readWith(std::string_view format, const std::string& name, OIIO::Filesystem::IOProxy* proxy,
+                              core::DiagnosticSink& sink, core::SourceLoc where, const ImageLimits& limits) {
+    try {
+        std::string reason;
+        std::unique_ptr<OIIO::ImageInput> input = openWith(format, name, proxy, reason);
+        if (!input) {
+            fail(sink, where, name, "not a readable image file (" + reason + ")");
+            return std::nullopt;
+        }
+        return readOpened(*input, name, sink, where, limits);
+    } catch (const std::exception& error) {
+        OIIO::geterror();
+        fail(sink, where, name, "corrupt image: the " + std::string{format} + " reader failed (" + error.what() + ")");
+        return std::nullopt;
+    }
+}
+
 }  // namespace
 
 std::optional<Image> loadImage(const std::filesystem::path& path, core::DiagnosticSink& sink, core::SourceLoc where,
@@ -173,13 +193,7 @@ std::optional<Image> loadImage(const std::filesystem::path& path, core::Diagnost
         fail(sink, where, name, "not a readable image file (not a " + std::string{kFormatList} + " file)");
         return std::nullopt;
     }
-    std::string reason;
-    std::unique_ptr<OIIO::ImageInput> input = openWith(*format, name, nullptr, reason);
-    if (!input) {
-        fail(sink, where, name, "not a readable image file (" + reason + ")");
-        return std::nullopt;
-    }
-    return readOpened(*input, name, sink, where, limits);
+    return readWith(*format, name, nullptr, sink, where, limits);
 }
 
 std::optional<Image> decodeImage(std::span<const std::byte> bytes, std::string_view displayName,
@@ -195,13 +209,7 @@ std::optional<Image> decodeImage(std::span<const std::byte> bytes, std::string_v
         return std::nullopt;
     }
     OIIO::Filesystem::IOMemReader reader{bytes.data(), bytes.size()};
-    std::string reason;
-    std::unique_ptr<OIIO::ImageInput> input = openWith(*format, std::string{displayName}, &reader, reason);
-    if (!input) {
-        fail(sink, where, displayName, "not a readable image file (" + reason + ")");
-        return std::nullopt;
-    }
-    return readOpened(*input, displayName, sink, where, limits);
+    return readWith(*format, std::string{displayName}, &reader, sink, where, limits);
 }
 
 bool savePng(const Image& image, const std::filesystem::path& path, core::DiagnosticSink& sink,
