@@ -17,6 +17,15 @@ option(BUMPVIEW_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(BUMPVIEW_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(BUMPVIEW_WERROR "Treat warnings as errors" OFF)
 set(BUMPVIEW_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+# Build type "Sanitize" (scripts/sanitize.sh): -O1 runs the suite fast enough under ASan, and
+# line tables are all a sanitizer report needs.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(BUMPVIEW_SANITIZE_FLAGS "-O1 -gline-tables-only")
+else()
+  set(BUMPVIEW_SANITIZE_FLAGS "-O1 -g1")
+endif()
+set(CMAKE_C_FLAGS_SANITIZE "${BUMPVIEW_SANITIZE_FLAGS}" CACHE STRING "C flags of the Sanitize build type")
+set(CMAKE_CXX_FLAGS_SANITIZE "${BUMPVIEW_SANITIZE_FLAGS}" CACHE STRING "C++ flags of the Sanitize build type")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

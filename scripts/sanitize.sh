@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# The hardening checks (issue #8): the non-GL test suite under ASan + UBSan in build-sanitize,
-# then a 30-second libFuzzer smoke run of each fuzz target (clang, ASan + UBSan) in build-fuzz.
-# A crash, leak, timeout or sanitizer report fails. Not part of .ci/run yet: together with the
-# main suite it does not fit CI's 25-minute budget on 2 cores (the sanitizer build and its 267
-# tests take about 12-14 minutes here; tests/fuzz/README.md has the fuzz runs). The GL tests
-# (llvmpipe) are not built here.
+# The hardening checks (issue #8), part of .ci/run: the whole test suite, GL tests included,
+# built with clang under ASan + UBSan in build-sanitize, plus a 30-second libFuzzer smoke run
+# of each fuzz target (ctest label "fuzz", tests/fuzz/README.md). Every library is also
+# instrumented for libFuzzer's coverage feedback, so one build serves both. A crash, leak,
+# timeout or sanitizer report fails. Build type Sanitize: -O1 with line tables (CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"  # third-party leaks only
-# Full malloc stacks: with gcc's fast unwinding, OpenImageIO's leak stops in libstdc++ and the
+# Full malloc stacks: with fast unwinding, OpenImageIO's leak stops in libstdc++ and the
 # libOpenImageIO suppression does not match (ImageIoTest.TruncatedPixelData failed without it).
 export ASAN_OPTIONS="fast_unwind_on_malloc=0"
 BUMPVIEW_BUILD_DIR=build-sanitize \
-  BUMPVIEW_CMAKE_ARGS="-DBUMPVIEW_WERROR=ON -DBUMPVIEW_SANITIZE=address,undefined -DBUMPVIEW_BUILD_GL_TESTS=OFF -DBUMPVIEW_BUILD_BENCHMARKS=OFF" \
-  scripts/test.sh
-tests/fuzz/smoke.sh build-fuzz
+  BUMPVIEW_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_C_COMPILER=/usr/bin/clang -DCMAKE_CXX_COMPILER=/usr/bin/clang++ \
+    -DBUMPVIEW_WERROR=ON -DBUMPVIEW_SANITIZE=address,undefined -DBUMPVIEW_BUILD_FUZZERS=ON \
+    -DBUMPVIEW_BUILD_BENCHMARKS=OFF ${BUMPVIEW_CMAKE_ARGS:-}" \
+  scripts/test.sh "$@"
