@@ -43,6 +43,26 @@ ColorEncoding encodingOf(const OIIO::ImageSpec& spec) {
     return ColorEncoding::Srgb;
 }
 
+// The header's size against the limits, before any pixel memory exists.
+bool withinLimits(std::int64_t width, std::int64_t height, int channels, const ImageLimits& limits,
+                  std::string_view name, core::DiagnosticSink& sink, core::SourceLoc where) {
+    if (width > limits.maxWidth || height > limits.maxHeight) {
+        fail(sink, where, name,
+             "image is " + std::to_string(width) + "x" + std::to_string(height) + ", larger than the limit " +
+                 std::to_string(limits.maxWidth) + "x" + std::to_string(limits.maxHeight));
+        return false;
+    }
+    const std::uint64_t bytes = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) *
+                                static_cast<std::uint64_t>(channels) * sizeof(float);
+    if (bytes > limits.maxBytes) {
+        fail(sink, where, name,
+             "image needs " + std::to_string(bytes) + " bytes, more than the limit " +
+                 std::to_string(limits.maxBytes));
+        return false;
+    }
+    return true;
+}
+
 std::optional<Image> readOpened(OIIO::ImageInput& input, std::string_view name, core::DiagnosticSink& sink,
                                 core::SourceLoc where, const ImageLimits& limits) {
     const OIIO::ImageSpec& spec = input.spec();
@@ -56,22 +76,8 @@ std::optional<Image> readOpened(OIIO::ImageInput& input, std::string_view name, 
         fail(sink, where, name, "volume images (depth " + std::to_string(spec.depth) + ") are not supported");
         return std::nullopt;
     }
-    if (spec.width > limits.maxWidth || spec.height > limits.maxHeight) {
-        fail(sink, where, name,
-             "image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                 ", larger than the limit " + std::to_string(limits.maxWidth) + "x" +
-                 std::to_string(limits.maxHeight));
-        return std::nullopt;
-    }
     const int channels = std::min(spec.nchannels, 4);
-    const std::uint64_t bytes = static_cast<std::uint64_t>(spec.width) * static_cast<std::uint64_t>(spec.height) *
-                                static_cast<std::uint64_t>(channels) * sizeof(float);
-    if (bytes > limits.maxBytes) {
-        fail(sink, where, name,
-             "image needs " + std::to_string(bytes) + " bytes, more than the limit " +
-                 std::to_string(limits.maxBytes));
-        return std::nullopt;
-    }
+    if (!withinLimits(spec.width, spec.height, channels, limits, name, sink, where)) return std::nullopt;
     Image image{spec.width, spec.height, channels, encodingOf(spec)};
     if (!input.read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image.pixels().data())) {
         fail(sink, where, name, "corrupt image data: " + firstLine(input.geterror()));
@@ -147,8 +153,17 @@ std::unique_ptr<OIIO::ImageInput> openWith(std::string_view format, const std::s
 
 // Opens and reads with the one reader. OpenImageIO's readers can throw on malformed files
 // (the GIF reader threw std::length_error on a fuzzed header): that is a corrupt image too.
-std::optional<Image> readWith(std::string_view format, const std::string& name, OIIO::Filesystem::IOProxy* proxy,
-                              core::DiagnosticSink& sink, core::SourceLoc where, const ImageLimits& limits) {
+std::optional<Image> readWith(std::string_view format, std::span<const std::byte> head, const std::string& name,
+                              OIIO::Filesystem::IOProxy* proxy, core::DiagnosticSink& sink, core::SourceLoc where,
+                              const ImageLimits& limits) {
+    // OpenImageIO's GIF reader allocates the logical screen (RGBA) in open(): the fuzzer's
+    // 19-byte GIF claiming 26122x17993 took 2 GB. Its size is bytes 6-9, little-endian.
+    if (format == "gif" && head.size() >= 10) {
+        const auto le16 = [&](std::size_t at) {
+            return std::to_integer<std::int64_t>(head[at]) | (std::to_integer<std::int64_t>(head[at + 1]) << 8);
+        };
+        if (!withinLimits(le16(6), le16(8), 4, limits, name, sink, where)) return std::nullopt;
+    }
     try {
         std::string reason;
         std::unique_ptr<OIIO::ImageInput> input = openWith(format, name, proxy, reason);
@@ -193,7 +208,8 @@ std::optional<Image> loadImage(const std::filesystem::path& path, core::Diagnost
         fail(sink, where, name, "not a readable image file (not a " + std::string{kFormatList} + " file)");
         return std::nullopt;
     }
-    return readWith(*format, name, nullptr, sink, where, limits);
+    return readWith(*format, std::span{head.data(), static_cast<std::size_t>(file.gcount())}, name, nullptr, sink,
+                    where, limits);
 }
 
 std::optional<Image> decodeImage(std::span<const std::byte> bytes, std::string_view displayName,
@@ -209,7 +225,8 @@ std::optional<Image> decodeImage(std::span<const std::byte> bytes, std::string_v
         return std::nullopt;
     }
     OIIO::Filesystem::IOMemReader reader{bytes.data(), bytes.size()};
-    return readWith(*format, std::string{displayName}, &reader, sink, where, limits);
+    return readWith(*format, bytes.first(std::min(bytes.size(), kSignatureBytes)), std::string{displayName}, &reader,
+                    sink, where, limits);
 }
 
 bool savePng(const Image& image, const std::filesystem::path& path, core::DiagnosticSink& sink,

@@ -120,6 +120,17 @@ TEST_F(ImageIoTest, RefusesImagesOverTheByteLimit) {
                               "': image needs 4096000000 bytes, more than the limit 1073741824");
 }
 
+// OpenImageIO's GIF reader allocates the logical screen when it opens the file, so its size
+// is checked from the header first (a fuzzed 19-byte GIF took 2 GB).
+TEST_F(ImageIoTest, GifLogicalScreenIsCheckedBeforeTheReaderOpens) {
+    const std::string header = std::string{"GIF89a"} + std::string{"\x80\x3e\x80\x3e\x00\x00\x00", 7};  // 16000x16000
+    const fs::path path = write("screen.gif", header);
+    core::DiagnosticList list;
+    EXPECT_FALSE(loadImage(path, list, where()));
+    EXPECT_EQ(only(list), "scene.wrl:2:1: error: cannot read image '" + path.string() +
+                              "': image needs 4096000000 bytes, more than the limit 1073741824");
+}
+
 TEST_F(ImageIoTest, LimitsAreConfigurable) {
     Image image{8, 8, 1};
     core::DiagnosticList list;
