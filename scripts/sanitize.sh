@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The hardening checks (issue #8), part of .ci/run: the whole test suite, GL tests included,
+# The hardening checks (issue #8): the whole test suite, GL tests included,
 # built with clang under ASan + UBSan in build-sanitize, plus a 30-second libFuzzer smoke run
 # of each fuzz target (ctest label "fuzz", tests/fuzz/README.md). Every library is also
 # instrumented for libFuzzer's coverage feedback, so one build serves both. A crash, leak,
