@@ -7,9 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"  # third-party leaks only
-# Full malloc stacks: with fast unwinding, OpenImageIO's leak stops in libstdc++ and the
-# libOpenImageIO suppression does not match (ImageIoTest.TruncatedPixelData failed without it).
-export ASAN_OPTIONS="fast_unwind_on_malloc=0"
+# ASan's default fast unwinding: with clang's build the OpenImageIO suppression matches, and the
+# slow unwinder (fast_unwind_on_malloc=0, which gcc's build needed) hangs the GL tests inside
+# llvmpipe (FloatTarget.HasNoNanOrInfPixel sat at 2 CPU-seconds for 10 minutes).
 BUMPVIEW_BUILD_DIR=build-sanitize \
   BUMPVIEW_CMAKE_ARGS="-DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_C_COMPILER=/usr/bin/clang -DCMAKE_CXX_COMPILER=/usr/bin/clang++ \
     -DBUMPVIEW_WERROR=ON -DBUMPVIEW_SANITIZE=address,undefined -DBUMPVIEW_BUILD_FUZZERS=ON \
