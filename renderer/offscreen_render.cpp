@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 #include "core/assert.h"
 #include "core/diagnostics.h"
@@ -17,6 +18,15 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// CPU time of the process so far (all threads: std::clock is CLOCK_PROCESS_CPUTIME_ID in glibc), ms.
+double processCpuMilliseconds() { return static_cast<double>(std::clock()) * 1000.0 / CLOCKS_PER_SEC; }
+
+double median(std::vector<double> values) {
+    BUMPVIEW_ASSERT(!values.empty(), "renderer::OffscreenRender: median of no frames");
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
 }
 
 /// 1 where a shape was drawn, row 0 at the top like `rgba`: the depth buffer was written, or the
@@ -38,12 +48,9 @@ std::vector<std::uint8_t> coverage(const OffscreenTarget& target, const std::vec
 
 }  // namespace
 
-double OffscreenRender::medianFrameMilliseconds() const {
-    BUMPVIEW_ASSERT(!frameMilliseconds.empty(), "renderer::OffscreenRender::medianFrameMilliseconds(): no frames");
-    std::vector<double> sorted = frameMilliseconds;
-    std::sort(sorted.begin(), sorted.end());
-    return sorted[sorted.size() / 2];
-}
+double OffscreenRender::medianFrameMilliseconds() const { return median(frameMilliseconds); }
+
+double OffscreenRender::medianFrameCpuMilliseconds() const { return median(frameCpuMilliseconds); }
 
 OffscreenRender renderWorldOffscreen(const scene::WorldView& world, const core::SourceManager& sources,
                                      const Camera& camera, const RendererOptions& options, int frames,
@@ -60,10 +67,12 @@ OffscreenRender renderWorldOffscreen(const scene::WorldView& world, const core::
         OffscreenTarget target(camera.width, camera.height);
         for (int frame = 0; frame < frames; ++frame) {
             target.bind();
+            const double cpuStart = processCpuMilliseconds();
             const auto frameStart = Clock::now();
             renderer.drawFrame(camera);
             finishGl();
             result.frameMilliseconds.push_back(millisecondsSince(frameStart));
+            result.frameCpuMilliseconds.push_back(processCpuMilliseconds() - cpuStart);
             if (frame > 0)
                 result.maxBufferUploadsAfterFirstFrame =
                     std::max(result.maxBufferUploadsAfterFirstFrame, renderer.statistics().bufferUploadsLastFrame);

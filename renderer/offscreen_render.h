@@ -26,10 +26,14 @@ struct OffscreenRender {
     std::vector<AutoShapeChoice> autoChoices;
     double prepareMilliseconds = 0.0;       ///< Renderer::setWorld: meshes, uploads, programs.
     std::vector<double> frameMilliseconds;  ///< Per frame: drawFrame + glFinish, in drawing order.
+    /// Per frame, same span: CPU time of the whole process (every thread, llvmpipe's included), ms.
+    std::vector<double> frameCpuMilliseconds;
     /// Largest Statistics::bufferUploadsLastFrame over the frames after the first (0 with one frame).
     std::size_t maxBufferUploadsAfterFirstFrame = 0;
     /// The median of frameMilliseconds. Expects: at least one frame was drawn.
     double medianFrameMilliseconds() const;
+    /// The median of frameCpuMilliseconds. Expects: at least one frame was drawn.
+    double medianFrameCpuMilliseconds() const;
 };
 
 /// Prepares `world` with a new Renderer, draws `frames` frames with `camera` into an offscreen
