@@ -85,6 +85,19 @@ bool drawnBefore(const DrawItem& a, const DrawItem& b) {
     return material(a) < material(b);
 }
 
+/// Whether a lit surface's fragments need their eye-space position (spec/rendering.md "Eye
+/// position"): the parallax family reads the view vector, a specular colour needs the half
+/// vector, point and spot lights their distance. Without it the program has one varying less:
+/// on a 1M-vertex mesh llvmpipe's triangle setup and binning are most of the frame.
+bool needsEyePosition(BumpMethod bump, const scene::ShapeInstance& shape, const scene::WorldView& world) {
+    if (bump != BumpMethod::None && bump != BumpMethod::Normal) return true;
+    if (shape.material.kind != scene::MaterialKind::Material || shape.material.specularColor != glm::vec3(0.0f))
+        return true;
+    return std::any_of(shape.lights.begin(), shape.lights.end(), [&world](std::uint32_t index) {
+        return index < world.lights.size() && world.lights[index].kind != scene::LightInstance::Kind::Directional;
+    });
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -312,6 +325,7 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     if (item.multiTexture.mayBeTranslucent) item.transparent = true;
     key.countTaps = options.countTaps && key.program == ProgramKind::Surface;
     key.outputShiftedUV = options.outputShiftedUV && key.program == ProgramKind::Surface;
+    key.eyePosition = key.program != ProgramKind::Surface || item.autoSelect || needsEyePosition(key.bump, shape, *world);
     item.key = key;
     if (!item.fixedFunction) item.program = program(key, item.technique);
     return item;

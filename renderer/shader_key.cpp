@@ -41,7 +41,7 @@ std::uint64_t ShaderKey::bits() const {
     return std::uint64_t(program) | std::uint64_t(bump) << 4 | std::uint64_t(vertexColor) << 12 |
            std::uint64_t(diffuseTexture) << 13 | std::uint64_t(normalMap) << 14 |
            std::uint64_t(heightMap) << 15 | std::uint64_t(tangents) << 16 | std::uint64_t(countTaps) << 17 |
-           std::uint64_t(outputShiftedUV) << 18 | std::uint64_t(diffuseSet & 3u) << 20 |
+           std::uint64_t(outputShiftedUV) << 18 | std::uint64_t(eyePosition) << 19 | std::uint64_t(diffuseSet & 3u) << 20 |
            std::uint64_t(bumpSet & 3u) << 24 | std::uint64_t(techniqueBits) << 32 |
            std::uint64_t(multiTextureStages) << 40;
 }
@@ -69,6 +69,7 @@ std::string definePrelude(const ShaderKey& key) {
     }
     if (key.heightMap) define("HAS_HEIGHT_MAP");
     if (key.tangents) define("HAS_TANGENTS");
+    if (key.eyePosition) define("HAS_EYE_POSITION");
     if (key.countTaps) define("BUMP_COUNT_TAPS");
     if (key.outputShiftedUV) define("BUMP_OUTPUT_UV");
     define("TECHNIQUE_BITS", key.techniqueBits);
@@ -86,6 +87,7 @@ std::string describe(const ShaderKey& key) {
     if (key.normalMap) out += "+normalmap(set " + std::to_string(key.bumpSet) + ")";
     if (key.heightMap) out += "+heightmap";
     if (key.tangents) out += "+tangents";
+    if (!key.eyePosition) out += "-eyeposition";
     if (key.techniqueBits != 0) out += "+bits" + std::to_string(key.techniqueBits);
     if (key.multiTextureStages != 0) out += "+multitexture(" + std::to_string(key.multiTextureStages) + ")";
     if (key.countTaps) out += "+taps";

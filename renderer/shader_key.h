@@ -55,6 +55,10 @@ struct ShaderKey {
     bool normalMap = false;              ///< A normal map is bound (unit 1); only with bump != None.
     bool heightMap = false;              ///< A separate height map is bound (unit 2); else height is normal-map alpha.
     bool tangents = false;               ///< The mesh has tangents (attribute 3).
+    /// HAS_EYE_POSITION: the surface interpolates its eye-space position (point and spot lights,
+    /// specular highlights, the parallax family's view vector). Off only where none of them
+    /// applies (spec/rendering.md "Eye position"): one varying less per vertex and triangle.
+    bool eyePosition = true;
     std::uint8_t diffuseSet = 0;         ///< Texture-coordinate set of the colour texture (0..3).
     std::uint8_t bumpSet = 0;            ///< Texture-coordinate set of the normal/height maps (0..3).
     /// Free for the technique: its own variants (e.g. a sample-count choice). Techniques

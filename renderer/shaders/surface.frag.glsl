@@ -1,6 +1,14 @@
 // Lit surface: fragment stage. ISO/IEC 19775-1 §17.2.2.4 lighting equations per
 // pixel, §17.2.2.5 texture/colour rules (spec/rendering.md has the exact forms).
+#ifdef HAS_EYE_POSITION
 in vec3 vEyePosition;
+#else
+// Only directional lights and no specular colour (spec/rendering.md "Eye position"):
+// nothing depends on where the fragment is, so it is not interpolated. This stands in
+// for it: the direction to the eye becomes the view axis, which only the specular term
+// (left out below) and the parallax family (never without the eye position) would read.
+const vec3 vEyePosition = vec3(0.0, 0.0, -1.0);
+#endif
 in vec3 vEyeNormal;
 in vec4 vColor;
 in vec2 vDiffuseUV;
@@ -151,9 +159,11 @@ void main() {
             shadow = bumpShadow(s, shiftedUV, s.tangentFromEye * l);
             if (i == 0) firstShadow = shadow;
             diffuse = lightIntensities[i].y * diffuseColor * nDotL;
+#ifdef HAS_EYE_POSITION
             vec3 h = normalize(l + toEye);
             float nDotH = max(dot(normal, h), 0.0);
             specular = lightIntensities[i].y * materialSpecular * pow(nDotH, max(materialShininess * 128.0, 1e-4));
+#endif
         }
         vec3 received = attenuation * spot * lightColor[i];
         color += received * (ambient + shadow * diffuse);

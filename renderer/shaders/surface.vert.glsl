@@ -13,7 +13,9 @@ uniform mat4 clipFromLocal;
 uniform mat4 eyeFromLocal;
 uniform mat3 eyeNormalFromLocal;
 
+#ifdef HAS_EYE_POSITION
 out vec3 vEyePosition;
+#endif
 out vec3 vEyeNormal;
 out vec4 vColor;
 out vec2 vDiffuseUV;
@@ -27,8 +29,9 @@ out vec3 vEyeBitangent;  // B = w·cross(N, T) of the mesh, eye space (by the mo
 //@BUMP_HOOKS
 
 void main() {
-    vec4 eyePosition = eyeFromLocal * vec4(inPosition, 1.0);
-    vEyePosition = eyePosition.xyz;
+#ifdef HAS_EYE_POSITION
+    vEyePosition = (eyeFromLocal * vec4(inPosition, 1.0)).xyz;
+#endif
     vEyeNormal = eyeNormalFromLocal * inNormal;
 #ifdef HAS_VERTEX_COLOR
     vColor = inColor;
