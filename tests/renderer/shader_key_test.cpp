@@ -43,6 +43,7 @@ TEST(ShaderKey, DistinctFeaturesGiveDistinctBits) {
     variant([](ShaderKey& k) { k.diffuseSet = 1; });
     variant([](ShaderKey& k) { k.bumpSet = 2; });
     variant([](ShaderKey& k) { k.techniqueBits = 5; });
+    variant([](ShaderKey& k) { k.eyePosition = false; });
 }
 
 TEST(ShaderKey, PreludeDefinesExactlyTheSetFeatures) {
@@ -59,8 +60,13 @@ TEST(ShaderKey, PreludeDefinesExactlyTheSetFeatures) {
               "#define HAS_NORMAL_MAP 1\n"
               "#define BUMP_TEXCOORD inTexCoord0\n"
               "#define HAS_TANGENTS 1\n"
+              "#define HAS_EYE_POSITION 1\n"
               "#define TECHNIQUE_BITS 0\n");
-    EXPECT_EQ(definePrelude(ShaderKey{}), "#define BUMP_METHOD_NONE 1\n#define TECHNIQUE_BITS 0\n");
+    ShaderKey plain;
+    EXPECT_EQ(definePrelude(plain), "#define BUMP_METHOD_NONE 1\n#define HAS_EYE_POSITION 1\n#define TECHNIQUE_BITS 0\n");
+    plain.eyePosition = false;
+    EXPECT_EQ(definePrelude(plain), "#define BUMP_METHOD_NONE 1\n#define TECHNIQUE_BITS 0\n");
+    EXPECT_EQ(describe(plain), "surface/none-eyeposition");
 }
 
 TEST(Technique, NoneIsBuiltInAndNormalIsRegistered) {

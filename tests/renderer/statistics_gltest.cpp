@@ -116,5 +116,37 @@ TEST(RendererStatistics, ProgramsAreCompiledPerVariantUsed) {
     EXPECT_EQ(result.statistics.meshesUploaded, 2u);
 }
 
+// spec/rendering.md "Eye position": Material defaults under directional lights get a variant
+// without it; a specular colour needs another one.
+TEST(RendererStatistics, EyePositionIsAVariantOnlyWhereSomethingReadsIt) {
+    if (!ensureGlContext()) return;
+    auto plain = loadWorldString(kUsedBoxes);
+    // Three boxes of two diffuse colours: one variant (no Background node, so no other program).
+    EXPECT_EQ(renderWorld(*plain, 64, 64).statistics.programsCompiled, 1u);
+    auto specular = loadWorldString(
+        "#X3D V3.3 utf8\nPROFILE Interchange\n"
+        "Shape { appearance Appearance { material Material { } } geometry Box { } }\n"
+        "Transform { translation 3 0 0 children Shape { appearance Appearance {"
+        " material Material { specularColor 1 1 1 } } geometry Box { } } }\n");
+    EXPECT_EQ(renderWorld(*specular, 64, 64).statistics.programsCompiled, 2u);
+}
+
+// A point light's distance and direction vary over a flat face: the program must interpolate
+// the eye position for it (a uniform face would mean it was left out).
+TEST(RendererStatistics, PointLightShadesAFlatFaceByPosition) {
+    if (!ensureGlContext()) return;
+    auto world = loadWorldString(
+        "#X3D V3.3 utf8\nPROFILE Interchange\n"
+        "NavigationInfo { headlight FALSE }\n"
+        "Viewpoint { position 0 0 4 }\n"
+        "PointLight { location 0.8 0.8 0.3 }\n"
+        "Shape { appearance Appearance { material Material { } } geometry Box { size 3 3 0.1 } }\n");
+    const RenderResult result = renderWorld(*world, 64, 64);
+    ASSERT_EQ(result.glErrors, "");
+    const auto red = [&result](int x, int y) { return result.rgba8[(static_cast<std::size_t>(y) * 64 + x) * 4]; };
+    // Near the light (upper right) against the far corner (lower left), both on the face.
+    EXPECT_GT(red(40, 24), red(16, 48) + 20);
+}
+
 }  // namespace
 }  // namespace bumpview::testing
