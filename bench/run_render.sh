@@ -74,11 +74,11 @@ median() {
 # All values, comma-separated, for the note column.
 list() { local IFS=,; echo "$*"; }
 
-# One bumpview run; sets bvProcess, bvCpu, bvPeak, firstFrame, medianFrame ("-" when it failed).
+# One bumpview run; sets bvProcess, bvCpu, bvPeak, firstFrame, medianFrame, medianFrameCpu ("-" when it failed).
 runBumpview() {
   local path=$1 slug=$2 m=$3 round=$4
   local out=$results/$slug.$m.$round
-  bvProcess=- bvCpu=- bvPeak=- firstFrame=- medianFrame=-
+  bvProcess=- bvCpu=- bvPeak=- firstFrame=- medianFrame=- medianFrameCpu=-
   if "$measure" --stdout "$out.json" --timeout "$timeout" -- \
     "$bumpview" render "$path" -o "$results/$slug.$m.bumpview.png" --size 800x600 --method "$m" \
     --frames "$frames" --stats 2>"$out.err"; then
@@ -90,19 +90,23 @@ runBumpview() {
     firstFrame=$(json "$out.json" \
       'round((d["times_ms"]["parse"] + d["times_ms"]["scene"] + d["times_ms"]["prepare_total"] + d["times_ms"]["first_frame"]) / 1000, 3)')
     medianFrame=$(json "$out.json" 'round(d["times_ms"]["median_frame"], 2)')
+    medianFrameCpu=$(json "$out.json" 'round(d["times_ms"]["median_frame_cpu"], 2)')
   fi
 }
 
-# One view3dscene run through Xvfb saving $3 screenshots (BMP, cheap to write); prints its wall seconds, or "-".
+# One view3dscene run through Xvfb saving $3 screenshots (BMP, cheap to write); prints its wall and CPU seconds
+# (user + system of the whole process tree, Xvfb included), or "- -".
 runCastle() {
   local path=$1 slug=$2 count=$3 round=$4
   local shots=$results/$slug.view3dscene
   rm -rf "$shots" && mkdir -p "$shots"
   if "$measure" --stdout /dev/null --timeout "$timeout" -- xvfb-run -a view3dscene "$path" --geometry 800x600 \
     --screenshot-range 0 0.04 "$count" "$shots/shot_@counter(4).bmp" 2>"$results/$slug.view3dscene.$count.$round.err"; then
-    tail -n 1 "$results/$slug.view3dscene.$count.$round.err" | field seconds
+    local line
+    line=$(tail -n 1 "$results/$slug.view3dscene.$count.$round.err")
+    echo "$(field seconds <<<"$line") $(field cpu_seconds <<<"$line")"
   else
-    echo -
+    echo "- -"
   fi
 }
 
@@ -116,28 +120,30 @@ for entry in "${scenes[@]}"; do
   slug=$(tr -c 'A-Za-z0-9\n' '_' <<<"$name")
   if [[ -n $only ]] && ! grep -Eq -- "$only" <<<"$name"; then continue; fi
   if [[ ! -f $path ]]; then
-    rows+=("| $name | - | - | - | - | - | - | missing: $path |")
+    rows+=("| $name | - | - | - | - | - | - | - | missing: $path |")
     continue
   fi
 
   # Rounds interleave the tools, so a change in the machine's load hits both alike.
-  declare -A first=() frame=() process=() cpu=() peak=()
-  castleOne=() castleManyTimes=() castleFrame=()
+  declare -A first=() frame=() frameCpu=() process=() cpu=() peak=()
+  castleOne=() castleManyTimes=() castleFrame=() castleFrameCpu=()
   for ((round = 1; round <= rounds; round++)); do
     # bumpview: one process per method with --stats; the whole process wall time is load-to-last-frame.
     for m in none $method steep-shadow; do
       log "bumpview $name ($m), round $round"
       runBumpview "$path" "$slug" "$m" "$round"
-      first[$m]+="$firstFrame " frame[$m]+="$medianFrame " process[$m]+="$bvProcess " cpu[$m]+="$bvCpu "
+      first[$m]+="$firstFrame " frame[$m]+="$medianFrame " frameCpu[$m]+="$medianFrameCpu " process[$m]+="$bvProcess "
+      cpu[$m]+="$bvCpu "
       peak[$m]+="$bvPeak "
     done
     if $haveCastle; then
       log "view3dscene $name, round $round"
-      one=$(runCastle "$path" "$slug" 1 "$round")
-      many=$(runCastle "$path" "$slug" "$castleMany" "$round")
+      read -r one oneCpu <<<"$(runCastle "$path" "$slug" 1 "$round")"
+      read -r many manyCpu <<<"$(runCastle "$path" "$slug" "$castleMany" "$round")"
       castleOne+=("$one") castleManyTimes+=("$many")
       if [[ $one != - && $many != - ]]; then
         castleFrame+=("$(awk -v a="$one" -v b="$many" -v n="$castleExtra" 'BEGIN {printf "%.2f", (b - a) * 1000 / n}')")
+        castleFrameCpu+=("$(awk -v a="$oneCpu" -v b="$manyCpu" -v n="$castleExtra" 'BEGIN {printf "%.2f", (b - a) * 1000 / n}')")
       fi
     fi
   done
@@ -146,14 +152,14 @@ for entry in "${scenes[@]}"; do
     peakMB=$(median ${peak[$m]})
     [[ $peakMB != - ]] && peakMB=$(awk -v k="$peakMB" 'BEGIN {printf "%.0f", k * 1024 / 1e6}')
     # shellcheck disable=SC2086
-    rows+=("| $name | bumpview | $(median ${first[$m]}) | $(median ${frame[$m]}) | $(median ${process[$m]}) | $(median ${cpu[$m]}) | $peakMB | $m, $frames frames; load to first frame per round: $(list ${first[$m]}) |")
+    rows+=("| $name | bumpview | $(median ${first[$m]}) | $(median ${frame[$m]}) | $(median ${frameCpu[$m]}) | $(median ${process[$m]}) | $(median ${cpu[$m]}) | $peakMB | $m, $frames frames; load to first frame per round: $(list ${first[$m]}) |")
   done
-  unset first frame process cpu peak
+  unset first frame frameCpu process cpu peak
 
   if $haveCastle; then
-    rows+=("| $name | view3dscene | - | $(median "${castleFrame[@]}") | $(median "${castleOne[@]}") | - | - | frame per round: $(list "${castleFrame[@]}"); process s (1 shot) per round: $(list "${castleOne[@]}"); ($castleMany shots): $(list "${castleManyTimes[@]}") |")
+    rows+=("| $name | view3dscene | - | $(median "${castleFrame[@]}") | $(median "${castleFrameCpu[@]}") | $(median "${castleOne[@]}") | - | - | frame per round: $(list "${castleFrame[@]}"), CPU $(list "${castleFrameCpu[@]}"); process s (1 shot) per round: $(list "${castleOne[@]}"); ($castleMany shots): $(list "${castleManyTimes[@]}") |")
   else
-    rows+=("| $name | view3dscene | - | - | - | - | - | not available: view3dscene or xvfb-run not installed |")
+    rows+=("| $name | view3dscene | - | - | - | - | - | - | not available: view3dscene or xvfb-run not installed |")
   fi
 done
 
@@ -188,14 +194,14 @@ gl=$(json "$(ls "$results"/*.json | head -n 1)" 'd["gl_renderer"]' 2>/dev/null |
 echo "Machine: $(nproc) cores, $cpu; GL: $gl; build type RelWithDebInfo."
 echo "Run: $(date -u +%Y-%m-%dT%H:%MZ), commit $commit; load average before $loadBefore, after $(cut -d' ' -f1-3 /proc/loadavg)."
 echo
-echo "| world | tool | load to first frame s | median frame ms | process s | process CPU s | peak MB | note |"
-echo "|---|---|---:|---:|---:|---:|---:|---|"
+echo "| world | tool | load to first frame s | median frame ms | median frame CPU ms | process s | process CPU s | peak MB | note |"
+echo "|---|---|---:|---:|---:|---:|---:|---:|---|"
 printf '%s\n' "${rows[@]}"
 echo
 echo "800x600; every figure is the median of $rounds interleaved rounds. bumpview: load to first frame = parse +"
 echo "scene + prepare (geometry, upload, programs) + first frame, from \`bumpview render --stats\`; median frame over"
-echo "$frames frames (glFinish after each). process s: whole process, wall, for bumpview including PNG writing; process"
+echo "$frames frames (glFinish after each); frame CPU: the process's CPU time over the same span (all threads). process s: whole process, wall, for bumpview including PNG writing; process"
 echo "CPU s: its user + system time. view3dscene: \`xvfb-run -a view3dscene WORLD --geometry 800x600"
 echo "--screenshot-range 0 0.04 N OUT_@counter(4).bmp\` with N = 1 (process s) and N = $castleMany (frame ms = difference /"
-echo "$castleExtra, including reading back and writing each BMP); \`xvfb-run -a true\` alone takes $xvfbBaseline s here;"
+echo "$castleExtra, including reading back and writing each BMP; frame CPU likewise from the process tree's CPU times); \`xvfb-run -a true\` alone takes $xvfbBaseline s here;"
 echo "writing one 800x600 BMP takes $bmpMs ms here (Python, same size). peak MB: peak RSS (ru_maxrss)."
