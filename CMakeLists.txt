@@ -17,12 +17,14 @@ option(BUMPVIEW_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(BUMPVIEW_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(BUMPVIEW_WERROR "Treat warnings as errors" OFF)
 set(BUMPVIEW_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
-# Build type "Sanitize" (scripts/sanitize.sh): -O1 runs the suite fast enough under ASan, and
-# line tables are all a sanitizer report needs.
+# Build type "Sanitize" (scripts/sanitize.sh): -O2, because at -O1 clang inlines almost nothing
+# under ASan (std::vector::operator[], std::clamp stay calls) and the image comparisons of the GL
+# tests ran 3.8 times slower (renderer_multitexture_gltests: 170 against 44.5 CPU-seconds); line
+# tables are all a sanitizer report needs.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  set(BUMPVIEW_SANITIZE_FLAGS "-O1 -gline-tables-only")
+  set(BUMPVIEW_SANITIZE_FLAGS "-O2 -gline-tables-only")
 else()
-  set(BUMPVIEW_SANITIZE_FLAGS "-O1 -g1")
+  set(BUMPVIEW_SANITIZE_FLAGS "-O2 -g1")
 endif()
 set(CMAKE_C_FLAGS_SANITIZE "${BUMPVIEW_SANITIZE_FLAGS}" CACHE STRING "C flags of the Sanitize build type")
 set(CMAKE_CXX_FLAGS_SANITIZE "${BUMPVIEW_SANITIZE_FLAGS}" CACHE STRING "C++ flags of the Sanitize build type")
@@ -56,6 +58,5 @@ endif()
 if(BUMPVIEW_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  include(GoogleTest)
   add_subdirectory(tests)
 endif()

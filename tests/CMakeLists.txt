@@ -4,29 +4,49 @@ get_filename_component(BUMPVIEW_DEFAULT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../sha
 set(BUMPVIEW_CORPUS_DIR "${BUMPVIEW_DEFAULT_CORPUS_DIR}" CACHE PATH "folder of the shared corpus (MANIFEST.tsv)")
 
 # One executable per module; each test file is listed in its module's folder.
+#
+# Each executable is one ctest test, or SHARDS of them (gtest's GTEST_TOTAL_SHARDS /
+# GTEST_SHARD_INDEX split its tests round-robin), not one ctest test per gtest test: starting a
+# test process (loading OpenImageIO's and Mesa's libraries, a GL context, compiling shaders) costs
+# more than most tests, 0.7 CPU-seconds for a GL test executable and twice that under the
+# sanitizers. Run single tests with the executable's --gtest_filter. A failing test's output
+# (--output-on-failure) names it in gtest's "[  FAILED  ]" lines.
+#
+# SLOW_UNWIND FILTER: the tests matching the gtest filter read corrupt PNGs, where OpenImageIO
+# leaks a string (tests/lsan.supp). Its suppression matches only on the whole malloc stack, which
+# ASan's fast unwinder loses inside libstdc++, so in sanitizer builds they run as a ctest test of
+# their own under the slow unwinder (ASAN_OPTIONS=fast_unwind_on_malloc=0), which costs a lot for
+# allocation-heavy tests and hangs the GL tests; the other tests keep the fast one.
 function(bumpview_add_test name)
-  cmake_parse_arguments(ARG "FULL_MALLOC_STACKS" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "SHARDS;SLOW_UNWIND" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main bumpview::warnings)
   target_compile_definitions(${name} PRIVATE
     BUMPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BUMPVIEW_CORPUS_DIR="${BUMPVIEW_CORPUS_DIR}")
-  # One label at most: gtest_discover_tests splits a list of them (use a directory label for more).
-  list(LENGTH ARG_LABELS label_count)
-  if(label_count GREATER 1)
-    message(FATAL_ERROR "bumpview_add_test(${name}): one label at most, got ${ARG_LABELS}")
+  if(NOT ARG_SHARDS)
+    set(ARG_SHARDS 1)
   endif()
-  set(properties "")
-  if(ARG_LABELS)
-    list(APPEND properties LABELS ${ARG_LABELS})
+  set(filter "*")
+  if(ARG_SLOW_UNWIND)
+    set(filter "-${ARG_SLOW_UNWIND}")
+    add_test(NAME ${name}.slow_unwind COMMAND ${name} --gtest_filter=${ARG_SLOW_UNWIND})
+    set(slow_environment "")
+    if(BUMPVIEW_SANITIZE)
+      set(slow_environment ASAN_OPTIONS=fast_unwind_on_malloc=0)
+    endif()
+    set_tests_properties(${name}.slow_unwind PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${slow_environment}")
   endif()
-  # FULL_MALLOC_STACKS: the test reads corrupt PNGs, where OpenImageIO leaks a string
-  # (tests/lsan.supp). Its suppression matches only on the whole malloc stack, which ASan's fast
-  # unwinder loses inside libstdc++; the slow one costs little here (it hangs the GL tests).
-  if(ARG_FULL_MALLOC_STACKS AND BUMPVIEW_SANITIZE)
-    list(APPEND properties ENVIRONMENT ASAN_OPTIONS=fast_unwind_on_malloc=0)
-  endif()
-  gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
+  foreach(shard RANGE 1 ${ARG_SHARDS})
+    set(test ${name})
+    if(ARG_SHARDS GREATER 1)
+      set(test ${name}.${shard}of${ARG_SHARDS})
+    endif()
+    math(EXPR index "${shard} - 1")
+    add_test(NAME ${test} COMMAND ${name} --gtest_filter=${filter})
+    set_tests_properties(${test} PROPERTIES LABELS "${ARG_LABELS}"
+                         ENVIRONMENT "GTEST_TOTAL_SHARDS=${ARG_SHARDS};GTEST_SHARD_INDEX=${index}")
+  endforeach()
 endfunction()
 
 add_subdirectory(core)

@@ -1,5 +1,4 @@
-# Every test here is labelled conform. A directory label, because gtest_discover_tests keeps only
-# the first of several labels given to one executable.
+# Every test here is labelled conform (a directory label).
 set_property(DIRECTORY PROPERTY LABELS conform)
 
 bumpview_add_test(conform_test

@@ -4,6 +4,6 @@ bumpview_add_test(hostile_tests
   SOURCES hostile_test.cpp
   LIBRARIES bumpview::parser bumpview::scene bumpview::geometry bumpview::imaging ZLIB::ZLIB
   LABELS hostile
-  FULL_MALLOC_STACKS)
+  SLOW_UNWIND "Hostile.EveryImageCase*")
 target_compile_definitions(hostile_tests PRIVATE BUMPVIEW_EXECUTABLE="$<TARGET_FILE:bumpview>")
 add_dependencies(hostile_tests bumpview)

@@ -314,21 +314,32 @@ void expectImage(const Case& c, const std::filesystem::path& path) {
     }
 }
 
-TEST_F(Hostile, EveryCaseInTheTableHasItsExpectedOutcome) {
+// Worlds and images are two tests: the image rows run under ASan's slow unwinder in the sanitizer
+// build (SLOW_UNWIND in tests/hostile/CMakeLists.txt), which would make the world rows' many
+// allocations (and their `bumpview check` processes, which inherit it) several times slower.
+TEST_F(Hostile, EveryWorldCaseInTheTableHasItsExpectedOutcome) {
     const std::vector<Case> cases = readCases();
     ASSERT_GE(cases.size(), 30u);
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name + " (" + c.input + ")");
-        const std::filesystem::path path = materialize(c);
         if (c.kind == "world")
-            expectWorld(c, path, temp_);
+            expectWorld(c, materialize(c), temp_);
         else if (c.kind == "prefixes")
-            expectPrefixes(c, path, temp_);
-        else if (c.kind == "image")
-            expectImage(c, path);
-        else
+            expectPrefixes(c, materialize(c), temp_);
+        else if (c.kind != "image")
             ADD_FAILURE() << "unknown kind '" << c.kind << "'";
     }
+}
+
+TEST_F(Hostile, EveryImageCaseInTheTableHasItsExpectedOutcome) {
+    std::size_t images = 0;
+    for (const Case& c : readCases()) {
+        if (c.kind != "image") continue;
+        SCOPED_TRACE(c.name + " (" + c.input + ")");
+        expectImage(c, materialize(c));
+        ++images;
+    }
+    EXPECT_GE(images, 10u);
 }
 
 // Every data file is used by some row, so none is dead weight.

@@ -9,4 +9,4 @@ bumpview_add_test(imaging_tests
     text_panel_test.cpp
   LIBRARIES bumpview::imaging bumpview::core
   LABELS imaging
-  FULL_MALLOC_STACKS)
+  SLOW_UNWIND "ImageIoTest.*")
