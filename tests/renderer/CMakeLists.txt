@@ -26,7 +26,10 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
       gl_test_context.cpp
       stability_gltest.cpp
     LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
-    LABELS gl)
+    LABELS gl
+    # Under ASan its displace cases take most of 530 CPU-seconds (Mesa's tessellator grows its
+    # output with a realloc per patch, which ASan always copies): 4 shards stay under the timeout.
+    SHARDS 4)
   # `--method auto`: per-shape, per-frame choice from the measured table (spec/tradeoff.md "Auto").
   bumpview_add_test(renderer_auto_method_gltests
     SOURCES
@@ -43,7 +46,8 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
       technique_dot3_gltest.cpp
       technique_displace_gltest.cpp
     LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
-    LABELS gl)
+    LABELS gl
+    SHARDS 2)
   target_compile_definitions(renderer_fixed_technique_gltests PRIVATE
     BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/technique_ff_output")
   # MultiTexture: per-mode formulas and Castle's multi_texturing worlds (spec/multitexture.md).
