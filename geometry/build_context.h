@@ -87,6 +87,10 @@ bool generatesFromNormals(const nodes::Node* texCoord);
 /// second longest, both scaled by the longest. Only finite points count.
 std::vector<glm::vec2> boundingBoxTexCoords(std::span<const glm::vec3> points);
 
+/// True when `value` is positive and finite; otherwise warns "'field' must be positive and
+/// finite, found …; nothing is drawn".
+bool positiveField(const BuildContext& context, const char* field, float value);
+
 /// Front ends, one per node family.
 MeshData buildBox(const BuildContext& context);
 MeshData buildSphere(const BuildContext& context);
@@ -99,5 +103,6 @@ MeshData buildExtrusion(const BuildContext& context);
 MeshData buildLineSet(const BuildContext& context);
 MeshData buildIndexedLineSet(const BuildContext& context);
 MeshData buildPointSet(const BuildContext& context);
+MeshData buildTeapot(const BuildContext& context);
 
 }  // namespace bumpview::geometry::detail

@@ -40,6 +40,7 @@ constexpr Entry kBuilders[] = {
     {"LineSet", detail::buildLineSet},
     {"IndexedLineSet", detail::buildIndexedLineSet},
     {"PointSet", detail::buildPointSet},
+    {"Teapot", detail::buildTeapot},
 };
 
 Builder findBuilder(std::string_view type) {

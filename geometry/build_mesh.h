@@ -21,7 +21,7 @@ struct Tessellation {
 
 /// The mesh of one geometry node (Box, Sphere, Cone, Cylinder, IndexedFaceSet,
 /// ElevationGrid, Extrusion, the (Indexed)Triangle(Fan|Strip)Set family,
-/// (Indexed)QuadSet, (Indexed)LineSet, PointSet). A PROTO instance stands for its
+/// (Indexed)QuadSet, (Indexed)LineSet, PointSet, Castle's Teapot). A PROTO instance stands for its
 /// effective node. Only what `requirements` asks for is computed. Bad input is
 /// reported to `sink` at the node's location and the result is always finite
 /// (possibly empty). Conventions: spec/geometry.md; ISO/IEC 19775-1 §11, §13.

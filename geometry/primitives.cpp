@@ -21,13 +21,6 @@ glm::vec3 around(float s) {
     return {-std::sin(angle), 0.0f, -std::cos(angle)};
 }
 
-bool positive(const BuildContext& context, const char* field, float value) {
-    if (value > 0.0f && std::isfinite(value)) return true;
-    context.warning("'" + std::string{field} + "' must be positive and finite, found " + std::to_string(value) +
-                    "; nothing is drawn");
-    return false;
-}
-
 /// Accumulates vertices; one UV set, copied into every requested set at the end.
 struct Builder {
     MeshData mesh;
@@ -67,10 +60,17 @@ void addCap(Builder& b, std::uint32_t slices, float radius, float y, float up) {
 
 }  // namespace
 
+bool positiveField(const BuildContext& context, const char* field, float value) {
+    if (value > 0.0f && std::isfinite(value)) return true;
+    context.warning("'" + std::string{field} + "' must be positive and finite, found " + std::to_string(value) +
+                    "; nothing is drawn");
+    return false;
+}
+
 MeshData buildBox(const BuildContext& context) {
     const glm::vec3 size = context.field<nodes::SFVec3f>("size", glm::vec3{2.0f});
-    if (!positive(context, "size.x", size.x) || !positive(context, "size.y", size.y) ||
-        !positive(context, "size.z", size.z))
+    if (!positiveField(context, "size.x", size.x) || !positiveField(context, "size.y", size.y) ||
+        !positiveField(context, "size.z", size.z))
         return {};
     const glm::vec3 half = 0.5f * size;
     // Per face: outward normal, S axis, T axis (S × T = normal). Each face shows
@@ -102,7 +102,7 @@ MeshData buildBox(const BuildContext& context) {
 
 MeshData buildSphere(const BuildContext& context) {
     const float radius = context.field<nodes::SFFloat>("radius", 1.0f);
-    if (!positive(context, "radius", radius)) return {};
+    if (!positiveField(context, "radius", radius)) return {};
     const std::uint32_t slices = clampCount(context.tessellation.sphereSlices, 3);
     const std::uint32_t stacks = clampCount(context.tessellation.sphereStacks, 2);
     Builder b;
@@ -140,7 +140,7 @@ MeshData buildSphere(const BuildContext& context) {
 MeshData buildCylinder(const BuildContext& context) {
     const float radius = context.field<nodes::SFFloat>("radius", 1.0f);
     const float height = context.field<nodes::SFFloat>("height", 2.0f);
-    if (!positive(context, "radius", radius) || !positive(context, "height", height)) return {};
+    if (!positiveField(context, "radius", radius) || !positiveField(context, "height", height)) return {};
     const std::uint32_t slices = clampCount(context.tessellation.circleSlices, 3);
     const float half = 0.5f * height;
     Builder b;
@@ -166,7 +166,7 @@ MeshData buildCylinder(const BuildContext& context) {
 MeshData buildCone(const BuildContext& context) {
     const float radius = context.field<nodes::SFFloat>("bottomRadius", 1.0f);
     const float height = context.field<nodes::SFFloat>("height", 2.0f);
-    if (!positive(context, "bottomRadius", radius) || !positive(context, "height", height)) return {};
+    if (!positiveField(context, "bottomRadius", radius) || !positiveField(context, "height", height)) return {};
     const std::uint32_t slices = clampCount(context.tessellation.circleSlices, 3);
     const std::uint32_t stacks = std::clamp(context.tessellation.coneStacks, 1u, kMaxSlices);
     const float half = 0.5f * height;

@@ -131,6 +131,12 @@ Bounds geometryBounds(const nodes::Node& geometry) {
         const float height = fieldOr<nodes::SFFloat>(geometry, "height", 2.0f);
         return boxAround(glm::vec3(radius, height * 0.5f, radius));
     }
+    if (type.isA("Teapot")) {
+        // The teapot mesh's proportions (spec/geometry.md "Teapot"): X is the longest side, size.x
+        // long; tests/geometry checks them against the built mesh.
+        constexpr glm::vec3 kProportions{1.0f, 0.48965f, 0.62178f};
+        return boxAround(fieldOr<nodes::SFVec3f>(geometry, "size", glm::vec3(3.0f)) * kProportions * 0.5f);
+    }
     if (type.isA("ElevationGrid")) return elevationGridBounds(geometry);
     if (type.isA("Extrusion")) return extrusionBounds(geometry);
     if (const nodes::SFNode* coord = geometry.find<nodes::SFNode>("coord"))

@@ -9,8 +9,9 @@ bumpview_add_test(geometry_tests
     sets_test.cpp
     subdivide_test.cpp
     tangents_test.cpp
+    teapot_test.cpp
     texture_generator_test.cpp
-  LIBRARIES bumpview::geometry)
+  LIBRARIES bumpview::geometry bumpview::scene)
 
 # Every corpus world through the real loader.
 bumpview_add_test(geometry_corpus_tests
