@@ -13,7 +13,7 @@ namespace {
 
 TEST(BakeRender, BakedPrimitivesWithNormalMapsRenderLikeTheOriginal) {
     if (!ensureGlContext()) return;
-    // Box, Sphere, Cone, Cylinder with normal maps (tangents baked) beside a Teapot that is kept.
+    // Box, Sphere, Cone, Cylinder and a Teapot with normal maps (tangents baked).
     const std::string path = std::string{BUMPVIEW_CORPUS_DIR} + "/cge-demo-models/bump_mapping/bump_mapping_on_primitives.wrl";
     const auto baked = bakeWorld(path, "", renderer::BumpMethod::Normal);
     ASSERT_FALSE(baked->reloadDiagnostics.hasErrors());

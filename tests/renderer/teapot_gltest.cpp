@@ -14,7 +14,7 @@ constexpr int kWidth = 96, kHeight = 64;
 std::string teapotWorld(bool withTeapot) {
     const std::string textures = std::string(BUMPVIEW_SOURCE_DIR) + "/worlds/textures/";
     return "#VRML V2.0 utf8\n"
-           "Viewpoint { position 0 0.8 4 orientation 1 0 0 -0.2 }\n"
+           "Viewpoint { position 0 0.6 3 orientation 1 0 0 -0.2 }\n"
            "Shape {\n"
            "  appearance Appearance {\n"
            "    material Material { normalTexture ImageTexture { url \"" + textures + "stones_normal_height.png\" } }\n"
