@@ -2,10 +2,11 @@
 // the Utah teapot, Newell's 32 bicubic Bezier patches, each cut into a fixed grid.
 // Conventions (size, orientation, texture mapping, resolution): spec/geometry.md "Teapot".
 
+#include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
