@@ -10,6 +10,7 @@ add_library(bumpview_geometry
   primitives.cpp
   subdivide.cpp
   tangents.cpp
+  textured_quads.cpp
   triangulate.cpp
 )
 add_library(bumpview::geometry ALIAS bumpview_geometry)

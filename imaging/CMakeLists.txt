@@ -3,10 +3,12 @@
 # file names only the libraries, which is all imaging needs.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BUMPVIEW_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(Freetype REQUIRED)
 
 add_library(bumpview_imaging
   compare.cpp
   contact_sheet.cpp
+  font.cpp
   height_map.cpp
   image.cpp
   image_io.cpp
@@ -20,4 +22,4 @@ target_include_directories(bumpview_imaging PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bumpview>)
 target_link_libraries(bumpview_imaging
   PUBLIC bumpview::core
-  PRIVATE PkgConfig::BUMPVIEW_OIIO bumpview::warnings)
+  PRIVATE PkgConfig::BUMPVIEW_OIIO Freetype::Freetype bumpview::warnings)

@@ -75,6 +75,7 @@ add_library(bumpview_renderer
   camera.cpp
   navigation.cpp
   mesh_cache.cpp
+  text_cache.cpp
   texture_cache.cpp
   offscreen_target.cpp
   offscreen_render.cpp

@@ -245,7 +245,12 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     GpuMesh* mesh = meshes.find(shape.geometry, requirements);
     if (mesh == nullptr) {
         const auto geometryStart = Clock::now();
-        const geometry::MeshData& data = cpuMeshes.get(*shape.geometry, requirements, *sink);
+        // Text is laid out from its font's measurements, which geometry cannot read: its quads
+        // come from the text cache, once per key like every other mesh.
+        geometry::MeshData textData;
+        if (plan.text != nullptr) textData = textures->texts().mesh(*plan.text, requirements, *sink);
+        const geometry::MeshData& data =
+            plan.text != nullptr ? textData : cpuMeshes.get(*shape.geometry, requirements, *sink);
         statistics.geometrySeconds += secondsSince(geometryStart);
         if (data.positions.empty() || data.indices.empty()) return item;
         const auto uploadStart = Clock::now();

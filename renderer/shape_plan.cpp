@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "nodes/node.h"
 #include "renderer/multitexture.h"
 #include "renderer/technique.h"
 #include "scene/world_view.h"
@@ -16,7 +17,12 @@ ShapeGeometryPlan planShapeGeometry(const scene::ShapeInstance& shape, const Tec
 
     // The colour texture: X3D 4 Material.diffuseTexture (baseTexture), else Appearance.texture
     // (for a MultiTexture only its first stage: spec/rendering.md).
-    if (material.diffuseTexture.texture != nullptr) {
+    const nodes::Node* effective = shape.geometry != nullptr ? shape.geometry->effective() : nullptr;
+    if (effective != nullptr && effective->type().isA("Text")) plan.text = effective;
+    if (plan.text != nullptr) {
+        plan.colorTexture = plan.text;
+        plan.colorSet = 0;
+    } else if (material.diffuseTexture.texture != nullptr) {
         plan.colorTexture = material.diffuseTexture.texture;
         plan.colorSet = material.diffuseTexture.texCoordSet;
     } else if (!shape.textures.empty() && shape.textures.front().texture != nullptr &&
@@ -37,10 +43,14 @@ ShapeGeometryPlan planShapeGeometry(const scene::ShapeInstance& shape, const Tec
     if (plan.colorTexture != nullptr)
         requirements.texCoordSets = std::max<std::uint8_t>(requirements.texCoordSets, plan.colorSet + 1);
     requirements.texCoordTransforms = shape.requirements.texCoordTransforms;
+    if (plan.text != nullptr) {
+        requirements.texCoordSets = 1;
+        requirements.texCoordTransforms.clear();
+    }
 
-    plan.bumped = plan.lit && shape.bump.source != scene::NormalMapSource::None && shape.bump.normalMap != nullptr &&
+    plan.bumped = plan.text == nullptr && plan.lit && shape.bump.source != scene::NormalMapSource::None && shape.bump.normalMap != nullptr &&
                   technique != nullptr;
-    plan.multiTextured = material.diffuseTexture.texture == nullptr && hasMultiTexture(shape);
+    plan.multiTextured = plan.text == nullptr && material.diffuseTexture.texture == nullptr && hasMultiTexture(shape);
     if (plan.multiTextured)
         multiTextureRequirementsInto(
             shape, plan.bumped ? std::optional<std::uint8_t>(shape.bump.texCoordSet) : std::nullopt, requirements);

@@ -18,6 +18,9 @@ struct ShapeGeometryPlan {
     bool lit = false;                           ///< Material or PhysicalMaterial.
     bool bumped = false;                        ///< Lit, with a normal map, and a technique to draw it.
     bool multiTextured = false;                 ///< Appearance.texture is a MultiTexture (and no diffuseTexture).
+    /// The effective geometry when it is a Text: colorTexture is then the Text itself (its glyphs),
+    /// and the appearance's textures and normal map are not used (spec/rendering.md "Text").
+    const nodes::Node* text = nullptr;
     geometry::Requirements requirements;        ///< What buildMesh is asked for (spec/rendering.md).
 };
 

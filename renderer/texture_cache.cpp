@@ -131,6 +131,13 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
         } else {
             sink_->warning(node.loc(), "'PixelTexture' has an empty or inconsistent image, the shape is drawn untextured");
         }
+    } else if (node.type().isA("Text")) {
+        // Failures were reported by the text cache, and such a Text has no quads to draw.
+        const imaging::Image& glyphs = texts_.get(node, *sink_).image;
+        if (!glyphs.empty()) {
+            texels = fromImage(glyphs);
+            loaded = true;
+        }
     } else {
         sink_->warning(node.loc(), "texture node '" + typeName + "' is not supported, the shape is drawn untextured");
     }

@@ -1,6 +1,7 @@
 add_library(bumpview_scene
   appearance.cpp
   bounds.cpp
+  text_layout.cpp
   transforms.cpp
   world_view.cpp
 )

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/diagnostics.h"
 #include "nodes/node.h"
+#include "scene/text_layout.h"
 
 namespace bumpview::scene {
 
@@ -119,6 +121,20 @@ Bounds extrusionBounds(const nodes::Node& extrusion) {
     return out;
 }
 
+/// Text without its font: scene does not read fonts, so the layout uses estimated metrics
+/// (spec/scene.md); the renderer's quads come from the real font.
+Bounds textBounds(const nodes::Node& text) {
+    core::DiagnosticList ignored;  // the renderer reports bad FontStyle values
+    const float maxExtent = fieldOr<nodes::SFFloat>(text, "maxExtent", 0.0f);
+    const TextLayout layout = layoutText(textStyle(text, ignored), estimatedTextMetrics(text),
+                                         text.get<nodes::MFFloat>("length"), std::isfinite(maxExtent) ? maxExtent : 0.0f);
+    Bounds out;
+    if (layout.lines.empty()) return out;
+    out.add(glm::vec3{layout.min, 0.0f});
+    out.add(glm::vec3{layout.max, 0.0f});
+    return out;
+}
+
 }  // namespace
 
 Bounds geometryBounds(const nodes::Node& geometry) {
@@ -133,6 +149,7 @@ Bounds geometryBounds(const nodes::Node& geometry) {
     }
     if (type.isA("ElevationGrid")) return elevationGridBounds(geometry);
     if (type.isA("Extrusion")) return extrusionBounds(geometry);
+    if (type.isA("Text")) return textBounds(geometry);
     if (const nodes::SFNode* coord = geometry.find<nodes::SFNode>("coord"))
         return coordinateBounds(*coord != nullptr ? (*coord)->effective() : nullptr);
     return Bounds{};

@@ -9,7 +9,7 @@ packages=(
   libglm-dev libopenimageio-dev libglfw3-dev libosmesa6-dev python3-glad
   libpugixml-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   nlohmann-json3-dev python3-matplotlib xvfb xauth openimageio-tools fonts-dejavu-core chromium
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev libfreetype-dev
 )
 # Optional extras, never needed by the build or CI. The comparison benchmarks
 # (bench/README.md) use BUMPVIEW_SETUP_EXTRA="libcoin-dev view3dscene xvfb xauth".

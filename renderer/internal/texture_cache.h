@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/fwd.h"
+#include "internal/text_cache.h"
 #include "renderer/gl_objects.h"
 #include "renderer/statistics.h"
 
@@ -41,11 +42,17 @@ public:
     /// decoded n.y exactly (RendererOptions::flipGreen).
     TextureCache(const core::SourceManager& sources, core::DiagnosticSink& sink, bool flipGreenNormalMaps = false)
         : sources_{&sources}, sink_{&sink}, flipGreen_{flipGreenNormalMaps} {}
-    /// The texture of `node` (ImageTexture, PixelTexture), uploading it the first time.
+    /// The texture of `node` (ImageTexture, PixelTexture, or a Text node's glyphs from texts()),
+    /// uploading it the first time.
     /// Unsupported node types and images that cannot be loaded give a warning at the
     /// node and a GpuTexture with ok() false. Expects: a current context.
     const GpuTexture& get(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
-    void clear() { textures_.clear(); }
+    void clear() {
+        textures_.clear();
+        texts_ = {};
+    }
+    /// The Text nodes' glyph images and layouts.
+    TextCache& texts() { return texts_; }
 
 private:
     struct Key {
@@ -62,6 +69,7 @@ private:
     core::DiagnosticSink* sink_;
     bool flipGreen_;
     std::unordered_map<Key, std::unique_ptr<GpuTexture>, KeyHash> textures_;
+    TextCache texts_;
 };
 
 }  // namespace bumpview::renderer
