@@ -82,7 +82,8 @@ struct FaceDeleter {
 };
 
 /// Loads each glyph of `text` with `flags` and calls draw(pen, slot) at its pen position
-/// (1/64 pixels, with kerning); returns the line's advance. Hinted advances, as drawn.
+/// (16.16 fixed-point pixels, with kerning); returns the line's advance. Advances are the font's design
+/// advances (unhinted), so the layout in em does not depend on the pixels per em.
 template <class Draw>
 long placeGlyphs(FT_Face face, std::span<const char32_t> text, FT_Int32 flags, Draw draw) {
     long pen = 0;
@@ -91,12 +92,12 @@ long placeGlyphs(FT_Face face, std::span<const char32_t> text, FT_Int32 flags, D
         const FT_UInt glyph = FT_Get_Char_Index(face, c);
         if (previous != 0 && FT_HAS_KERNING(face)) {
             FT_Vector kerning{};
-            if (FT_Get_Kerning(face, previous, glyph, FT_KERNING_DEFAULT, &kerning) == 0) pen += kerning.x;
+            if (FT_Get_Kerning(face, previous, glyph, FT_KERNING_UNFITTED, &kerning) == 0) pen += kerning.x * 1024;
         }
         previous = glyph;
         if (FT_Load_Glyph(face, glyph, flags) != 0) continue;
         draw(pen, face->glyph);
-        pen += face->glyph->advance.x;
+        pen += face->glyph->linearHoriAdvance;  // the unhinted, unrounded advance
     }
     return pen;
 }
@@ -190,8 +191,8 @@ std::optional<TextRaster> rasterizeText(std::span<const std::string> lines, cons
         raster.descentPixels = static_cast<int>(std::ceil(raster.descent * static_cast<float>(pixelsPerEm)));
         width = 0;
         for (std::size_t i = 0; i < text.size(); ++i) {
-            advances[i] = std::max(0L, placeGlyphs(face.get(), text[i], FT_LOAD_DEFAULT, [](long, FT_GlyphSlot) {}));
-            width = std::max(width, (advances[i] + 63) / 64 + 2L * options.padding);
+            advances[i] = std::max(0L, placeGlyphs(face.get(), text[i], FT_LOAD_NO_HINTING, [](long, FT_GlyphSlot) {}));
+            width = std::max(width, (advances[i] + 0xffff) / 0x10000 + 2L * options.padding);
         }
         const long band = raster.ascentPixels + raster.descentPixels + 2L * options.padding;
         height = band * static_cast<long>(text.size());
@@ -218,14 +219,14 @@ std::optional<TextRaster> rasterizeText(std::span<const std::string> lines, cons
     const int band = raster.ascentPixels + raster.descentPixels + 2 * options.padding;
     for (std::size_t i = 0; i < text.size(); ++i) {
         TextRaster::Line& line = raster.lines.emplace_back();
-        line.advance = static_cast<float>(advances[i]) / 64.0f / static_cast<float>(pixelsPerEm);
+        line.advance = static_cast<float>(advances[i]) / 65536.0f / static_cast<float>(pixelsPerEm);
         line.y = static_cast<int>(i) * band;
-        line.width = static_cast<int>((advances[i] + 63) / 64) + 2 * options.padding;
+        line.width = static_cast<int>((advances[i] + 0xffff) / 0x10000) + 2 * options.padding;
         line.height = band;
         const int baseline = line.y + options.padding + raster.ascentPixels;
-        placeGlyphs(face.get(), text[i], FT_LOAD_RENDER, [&](long pen, FT_GlyphSlot slot) {
+        placeGlyphs(face.get(), text[i], FT_LOAD_RENDER | FT_LOAD_NO_HINTING, [&](long pen, FT_GlyphSlot slot) {
             const FT_Bitmap& bitmap = slot->bitmap;
-            const int left = options.padding + static_cast<int>(pen / 64) + slot->bitmap_left;
+            const int left = options.padding + static_cast<int>(pen / 0x10000) + slot->bitmap_left;
             const int top = baseline - slot->bitmap_top;
             // Glyph pixels outside the line's band (tall accents, deep descenders) are clipped.
             for (unsigned row = 0; row < bitmap.rows; ++row) {

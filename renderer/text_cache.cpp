@@ -7,6 +7,7 @@
 #include "core/diagnostics.h"
 #include "imaging/font.h"
 #include "nodes/node.h"
+#include "scene/appearance.h"
 #include "scene/text_layout.h"
 
 namespace bumpview::renderer {
@@ -24,7 +25,7 @@ std::vector<float> checkedLengths(const nodes::Node& text, core::DiagnosticSink&
     std::vector<float> lengths = text.get<nodes::MFFloat>("length");
     for (std::size_t i = 0; i < lengths.size(); ++i) {
         if (std::isfinite(lengths[i]) && lengths[i] >= 0.0f) continue;
-        sink.warning(text.loc(), "'Text': 'length' values must be numbers >= 0, found " + std::to_string(lengths[i]) +
+        sink.warning(text.loc(), "'Text': 'length' values must be numbers >= 0, found " + scene::formatFloat(lengths[i]) +
                                      " for line " + std::to_string(i) + "; that line keeps its natural length");
         lengths[i] = 0.0f;
     }
@@ -59,7 +60,7 @@ const TextCache::Entry& TextCache::get(const nodes::Node& text, core::Diagnostic
 
     float maxExtent = text.get<nodes::SFFloat>("maxExtent");
     if (!std::isfinite(maxExtent) || maxExtent < 0.0f) {
-        sink.warning(text.loc(), "'Text': 'maxExtent' must be a number >= 0, found " + std::to_string(maxExtent) +
+        sink.warning(text.loc(), "'Text': 'maxExtent' must be a number >= 0, found " + scene::formatFloat(maxExtent) +
                                      "; using 0 (no limit)");
         maxExtent = 0.0f;
     }

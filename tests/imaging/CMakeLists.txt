@@ -2,6 +2,7 @@ bumpview_add_test(imaging_tests
   SOURCES
     compare_test.cpp
     contact_sheet_test.cpp
+    font_test.cpp
     height_map_test.cpp
     image_io_test.cpp
     normal_map_test.cpp
