@@ -7,6 +7,7 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
       overlay_gltest.cpp
       render_gltest.cpp
       statistics_gltest.cpp
+      text_gltest.cpp
     LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
     LABELS gl)
   target_compile_definitions(renderer_gltests PRIVATE
