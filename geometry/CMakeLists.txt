@@ -11,6 +11,7 @@ add_library(bumpview_geometry
   subdivide.cpp
   tangents.cpp
   teapot.cpp
+  textured_quads.cpp
   triangulate.cpp
 )
 add_library(bumpview::geometry ALIAS bumpview_geometry)
