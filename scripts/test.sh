@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds bumpview and runs the whole test suite
-# through ctest. Extra arguments go to ctest (e.g. -L gl, -R Parser).
+# through ctest, one ctest test per test executable (tests/CMakeLists.txt). Extra
+# arguments go to ctest (e.g. -L gl, -R parser).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
