@@ -2,6 +2,7 @@ bumpview_add_test(imaging_tests
   SOURCES
     compare_test.cpp
     contact_sheet_test.cpp
+    font_test.cpp
     height_map_test.cpp
     image_io_test.cpp
     normal_map_test.cpp
@@ -9,4 +10,4 @@ bumpview_add_test(imaging_tests
     text_panel_test.cpp
   LIBRARIES bumpview::imaging bumpview::core
   LABELS imaging
-  FULL_MALLOC_STACKS)
+  SLOW_UNWIND "ImageIoTest.*")
