@@ -30,8 +30,9 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
     LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
     LABELS gl
     # Under ASan its displace cases take most of 530 CPU-seconds (Mesa's tessellator grows its
-    # output with a realloc per patch, which ASan always copies): 4 shards stay under the timeout.
-    SHARDS 4)
+    # output with a realloc per patch, which ASan always copies). gtest deals tests to shards
+    # round-robin and every TEST_P has 12 methods, so a shard count prime to 12 spreads them.
+    SHARDS 5)
   # `--method auto`: per-shape, per-frame choice from the measured table (spec/tradeoff.md "Auto").
   bumpview_add_test(renderer_auto_method_gltests
     SOURCES
@@ -49,7 +50,8 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
       technique_displace_gltest.cpp
     LIBRARIES bumpview::renderer bumpview::osmesa bumpview::parser bumpview::scene bumpview::imaging
     LABELS gl
-    SHARDS 2)
+    # Three shards put the two slowest displace tests under ASan (MatchesGolden, SphereHasNoPinholes) apart.
+    SHARDS 3)
   target_compile_definitions(renderer_fixed_technique_gltests PRIVATE
     BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/technique_ff_output")
   # MultiTexture: per-mode formulas and Castle's multi_texturing worlds (spec/multitexture.md).
