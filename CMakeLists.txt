@@ -26,8 +26,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 else()
   set(BUMPVIEW_SANITIZE_FLAGS "-O2 -g1")
 endif()
-set(CMAKE_C_FLAGS_SANITIZE "${BUMPVIEW_SANITIZE_FLAGS}" CACHE STRING "C flags of the Sanitize build type")
-set(CMAKE_CXX_FLAGS_SANITIZE "${BUMPVIEW_SANITIZE_FLAGS}" CACHE STRING "C++ flags of the Sanitize build type")
+# project() has already put these in the cache, empty, for a build type CMake does not know, so a
+# plain cache set() would leave the build at -O0: fill them unless the user has set them.
+foreach(lang C CXX)
+  if(NOT CMAKE_${lang}_FLAGS_SANITIZE)
+    set(CMAKE_${lang}_FLAGS_SANITIZE "${BUMPVIEW_SANITIZE_FLAGS}" CACHE STRING "${lang} flags of the Sanitize build type" FORCE)
+  endif()
+endforeach()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
