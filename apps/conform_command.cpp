@@ -1,4 +1,3 @@
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -7,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_support.h"
 #include "conform/discovery.h"
 #include "conform/expectations.h"
 #include "conform/report.h"
@@ -16,12 +16,6 @@
 
 namespace bumpview {
 namespace {
-
-bool parseSize(const std::string& text, int& width, int& height) {
-    int used = 0;
-    if (std::sscanf(text.c_str(), "%dx%d%n", &width, &height, &used) != 2) return false;
-    return used == static_cast<int>(text.size()) && width > 0 && height > 0 && width <= 16384 && height <= 16384;
-}
 
 std::string duration(double seconds) {
     const long rounded = static_cast<long>(seconds + 0.5);
@@ -54,8 +48,7 @@ void addConformCommand(CLI::App& app) {
     command->add_option("--junit", options->junit, "JUnit XML file to write");
     command->callback([options] {
         conform::RunOptions run;
-        if (!options->size.empty() && !parseSize(options->size, run.width, run.height))
-            throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + options->size + "'");
+        if (!options->size.empty()) parseSizeOption(options->size, run.width, run.height);
         for (const std::string& name : options->methods) {
             const auto method = renderer::bumpMethodFromName(name);
             if (!method) throw CLI::ValidationError("--method", "unknown method '" + name + "'");
@@ -66,10 +59,6 @@ void addConformCommand(CLI::App& app) {
 
         core::SourceManager sources;
         core::DiagnosticList diagnostics;
-        auto printDiagnostics = [&] {
-            for (const core::Diagnostic& d : diagnostics.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
-        };
-
         conform::Expectations expectations;
         if (!options->reference.empty()) {
             run.referenceDir = options->reference;
@@ -82,7 +71,7 @@ void addConformCommand(CLI::App& app) {
         std::vector<std::filesystem::path> paths(options->paths.begin(), options->paths.end());
         const std::vector<conform::WorldFile> worlds = conform::findWorlds(paths, diagnostics);
         if (diagnostics.hasErrors()) {
-            printDiagnostics();
+            flushDiagnostics(diagnostics, sources);
             throw CLI::RuntimeError(2);
         }
         if (worlds.empty()) {
@@ -119,8 +108,9 @@ void addConformCommand(CLI::App& app) {
         if (!options->report.empty() && conform::writeHtmlReport(summary, options->report, diagnostics))
             std::cout << "report: " << (std::filesystem::path(options->report) / "index.html").string() << '\n';
         if (!options->junit.empty()) conform::writeJunitReport(summary, options->junit, diagnostics);
-        printDiagnostics();
-        if (diagnostics.hasErrors() || !summary.allPassed()) throw CLI::RuntimeError(1);
+        const bool errors = diagnostics.hasErrors();
+        flushDiagnostics(diagnostics, sources);
+        if (errors || !summary.allPassed()) throw CLI::RuntimeError(1);
     });
 }
 

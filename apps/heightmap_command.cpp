@@ -8,23 +8,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_support.h"
 #include "core/diagnostics.h"
 #include "imaging/height_map.h"
 #include "imaging/image_io.h"
 
 namespace bumpview {
-namespace {
-
-// Images named on the command line have no source location: the path is in the message.
-int printDiagnostics(const core::DiagnosticList& list) {
-    for (const core::Diagnostic& d : list.all())
-        std::cerr << "bumpview heightmap: " << (d.severity == core::Severity::Error ? "error: " : "warning: ")
-                  << d.message << '\n';
-    return list.hasErrors() ? 1 : 0;
-}
-
-}  // namespace
-
 void addHeightmapCommand(CLI::App& app) {
     struct Options {
         std::string input;
@@ -50,7 +39,7 @@ void addHeightmapCommand(CLI::App& app) {
         core::DiagnosticList list;
         const std::optional<imaging::Image> color = imaging::loadImage(options->input, list, {});
         if (color) imaging::savePng(imaging::heightFromColor(*color, options->heightMap), options->output, list);
-        if (const int status = printDiagnostics(list); status != 0) throw CLI::RuntimeError(status);
+        if (const int status = printUnlocatedDiagnostics("heightmap", list); status != 0) throw CLI::RuntimeError(status);
     });
 }
 

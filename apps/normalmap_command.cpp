@@ -9,23 +9,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_support.h"
 #include "core/diagnostics.h"
 #include "imaging/image_io.h"
 #include "imaging/normal_map.h"
 
 namespace bumpview {
-namespace {
-
-// Images named on the command line have no source location: the path is in the message.
-int printDiagnostics(const core::DiagnosticList& list) {
-    for (const core::Diagnostic& d : list.all())
-        std::cerr << "bumpview normalmap: " << (d.severity == core::Severity::Error ? "error: " : "warning: ")
-                  << d.message << '\n';
-    return list.hasErrors() ? 1 : 0;
-}
-
-}  // namespace
-
 void addNormalmapCommand(CLI::App& app) {
     struct Options {
         std::string input;
@@ -53,7 +42,7 @@ void addNormalmapCommand(CLI::App& app) {
         core::DiagnosticList list;
         const std::optional<imaging::Image> height = imaging::loadImage(options->input, list, {});
         if (height) imaging::savePng(imaging::normalMapFromHeight(*height, options->normalMap), options->output, list);
-        if (const int status = printDiagnostics(list); status != 0) throw CLI::RuntimeError(status);
+        if (const int status = printUnlocatedDiagnostics("normalmap", list); status != 0) throw CLI::RuntimeError(status);
     });
 }
 

@@ -1,16 +1,14 @@
 #include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_support.h"
 #include "core/diagnostics.h"
 #include "imaging/image_io.h"
 #include "parser/load.h"
@@ -29,25 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-bool parseSize(const std::string& text, int& width, int& height) {
-    const auto x = text.find('x');
-    if (x == std::string::npos) return false;
-    try {
-        std::size_t used = 0;
-        width = std::stoi(text.substr(0, x), &used);
-        if (used != x) return false;
-        height = std::stoi(text.substr(x + 1), &used);
-        if (used != text.size() - x - 1) return false;
-    } catch (const std::exception&) {
-        return false;
-    }
-    return width > 0 && height > 0 && width <= 16384 && height <= 16384;
-}
-
-void progress(const std::string& message) {
-    if (isatty(STDERR_FILENO)) std::cerr << "bumpview render: " << message << "...\n";
 }
 
 }  // namespace
@@ -95,8 +74,7 @@ void addRenderCommand(CLI::App& app) {
     command->add_flag("--stats", options->stats, "print timings and GPU statistics as JSON on stdout");
     command->callback([options] {
         int width = 0, height = 0;
-        if (!parseSize(options->size, width, height))
-            throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + options->size + "'");
+        parseSizeOption(options->size, width, height);
         const bool automatic = options->method == "auto";
         std::optional<renderer::BumpMethod> method =
             automatic ? renderer::BumpMethod::Normal : renderer::bumpMethodFromName(options->method);
@@ -110,11 +88,7 @@ void addRenderCommand(CLI::App& app) {
 
         core::SourceManager sources;
         core::DiagnosticList diagnostics;
-        auto printDiagnostics = [&] {
-            for (const core::Diagnostic& d : diagnostics.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
-            diagnostics.clear();
-        };
-        progress("loading " + options->world);
+        progress("render", "loading " + options->world);
         const auto parseStart = Clock::now();
         std::unique_ptr<nodes::Scene> scene = parser::loadFile(options->world, sources, diagnostics);
         const double parseMs = millisecondsSince(parseStart);
@@ -122,7 +96,7 @@ void addRenderCommand(CLI::App& app) {
         const scene::WorldView world = scene::buildWorldView(*scene, diagnostics);
         const double sceneMs = millisecondsSince(sceneStart);
         bool failed = diagnostics.hasErrors();
-        printDiagnostics();
+        flushDiagnostics(diagnostics, sources);
 
         int viewpointIndex = world.viewpoints.empty() ? -1 : 0;
         if (!options->viewpoint.empty()) {
@@ -152,7 +126,7 @@ void addRenderCommand(CLI::App& app) {
         // Auto: the renderer picks per shape and frame (spec/tradeoff.md "Auto").
         if (automatic) rendererOptions.autoMaxError = options->maxError;
         const renderer::Camera camera = renderer::initialCamera(world, viewpointIndex, width, height);
-        progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
+        progress("render", "preparing " + std::to_string(world.shapes.size()) + " shapes");
         const renderer::OffscreenRender render =
             renderer::renderWorldOffscreen(world, sources, camera, rendererOptions, options->frames, diagnostics);
         const renderer::Statistics& statistics = render.statistics;
@@ -173,13 +147,13 @@ void addRenderCommand(CLI::App& app) {
                                    {"within_bound", choice.withinBound}});
         }
         failed = failed || diagnostics.hasErrors();
-        printDiagnostics();
+        flushDiagnostics(diagnostics, sources);
 
         imaging::Image image(width, height, 4);
         for (std::size_t i = 0; i < render.rgba.size(); ++i)
             image.pixels()[i] = static_cast<float>(render.rgba[i]) / 255.0f;
         if (!imaging::savePng(image, options->output, diagnostics)) failed = true;
-        printDiagnostics();
+        flushDiagnostics(diagnostics, sources);
 
         if (options->stats) {
             const nlohmann::json gpuBytes = {

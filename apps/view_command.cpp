@@ -7,10 +7,9 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_support.h"
 #include "core/diagnostics.h"
 #include "imaging/image_io.h"
 #include "imaging/text_panel.h"
@@ -29,10 +28,6 @@ namespace bumpview {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-void progress(const std::string& message) {
-    if (isatty(STDERR_FILENO)) std::cerr << "bumpview view: " << message << "...\n";
-}
 
 bool savePixels(const std::vector<std::uint8_t>& pixels, int width, int height, const std::string& path,
                 core::DiagnosticList& diagnostics) {
@@ -81,9 +76,7 @@ void addViewCommand(CLI::App& app) {
     command->add_option("--screenshot", options->screenshot, "write the last frame to this PNG when closing");
     command->callback([options] {
         int width = 0, height = 0;
-        if (std::sscanf(options->size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0 ||
-            width > 16384 || height > 16384)
-            throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + options->size + "'");
+        parseSizeOption(options->size, width, height);
         const bool automatic = options->method == "auto";
         const std::optional<renderer::BumpMethod> requested =
             automatic ? renderer::BumpMethod::Normal : renderer::bumpMethodFromName(options->method);
@@ -96,14 +89,10 @@ void addViewCommand(CLI::App& app) {
 
         core::SourceManager sources;
         core::DiagnosticList diagnostics;
-        auto printDiagnostics = [&] {
-            for (const core::Diagnostic& d : diagnostics.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
-            diagnostics.clear();
-        };
-        progress("loading " + options->world);
+        progress("view", "loading " + options->world);
         std::unique_ptr<nodes::Scene> scene = parser::loadFile(options->world, sources, diagnostics);
         const scene::WorldView world = scene::buildWorldView(*scene, diagnostics);
-        printDiagnostics();
+        flushDiagnostics(diagnostics, sources);
         int viewpointIndex = world.viewpoints.empty() ? -1 : 0;
         if (!options->viewpoint.empty()) {
             viewpointIndex = renderer::findViewpoint(world, options->viewpoint);
@@ -130,9 +119,9 @@ void addViewCommand(CLI::App& app) {
             // Auto: the renderer picks per shape and frame from the view (spec/tradeoff.md "Auto"); M leaves it.
             if (automatic) rendererOptions.autoMaxError = options->maxError;
             renderer::Renderer renderer(diagnostics, rendererOptions);
-            progress("preparing " + std::to_string(world.shapes.size()) + " shapes");
+            progress("view", "preparing " + std::to_string(world.shapes.size()) + " shapes");
             renderer.setWorld(world, sources);
-            printDiagnostics();
+            flushDiagnostics(diagnostics, sources);
 
             const glm::vec3 center = world.bounds.empty() ? glm::vec3(0.0f) : (world.bounds.min + world.bounds.max) * 0.5f;
             const float size = world.bounds.empty() ? 1.0f : glm::length(world.bounds.max - world.bounds.min);
@@ -165,7 +154,7 @@ void addViewCommand(CLI::App& app) {
                 renderer::bindDefaultFramebuffer();
                 const std::vector<std::uint8_t> pixels = renderer::readFramebufferRgba8(fbWidth, fbHeight);
                 if (savePixels(pixels, fbWidth, fbHeight, path, diagnostics)) std::cerr << "bumpview view: wrote " << path << '\n';
-                printDiagnostics();
+                flushDiagnostics(diagnostics, sources);
             };
             while (!window->shouldClose()) {
                 for (const platform::WindowEvent& event : window->pollEvents()) {
@@ -210,7 +199,7 @@ void addViewCommand(CLI::App& app) {
                                 const int count = static_cast<int>(methods.size());
                                 methodIndex = ((methodIndex + (shift ? -1 : 1)) % count + count) % count;
                                 renderer.setMethod(methods[static_cast<std::size_t>(methodIndex)]);
-                                printDiagnostics();
+                                flushDiagnostics(diagnostics, sources);
                                 break;
                             }
                             case 'I': lightRotation = glm::angleAxis(-0.1f, glm::vec3(1, 0, 0)) * lightRotation; break;
@@ -267,7 +256,7 @@ void addViewCommand(CLI::App& app) {
                     overlay.setImage(panel);
                     window->setTitle("bumpview — " + options->world + " — " +
                                      method + " — " + timing);
-                    printDiagnostics();
+                    flushDiagnostics(diagnostics, sources);
                     frameMsSum = 0.0;
                     framesSummed = 0;
                     overlayDue = Clock::now() + std::chrono::milliseconds(500);
@@ -279,7 +268,7 @@ void addViewCommand(CLI::App& app) {
                 if (last) window->requestClose();
             }
             failed = diagnostics.hasErrors();
-            printDiagnostics();
+            flushDiagnostics(diagnostics, sources);
         }
         if (failed) throw CLI::RuntimeError(1);
     });

@@ -1,0 +1,47 @@
+#include "apps/cli_support.h"
+
+#include <charconv>
+#include <iostream>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "core/diagnostics.h"
+
+namespace bumpview {
+namespace {
+
+// One side of a size: digits only, no sign or blanks, within 1..16384.
+bool parseSide(const char* first, const char* last, int& value) {
+    const auto [end, error] = std::from_chars(first, last, value);
+    return first != last && error == std::errc{} && end == last && value > 0 && value <= 16384;
+}
+
+}  // namespace
+
+void parseSizeOption(const std::string& text, int& width, int& height) {
+    const auto x = text.find('x');
+    const char* begin = text.data();
+    if (x == std::string::npos || !parseSide(begin, begin + x, width) ||
+        !parseSide(begin + x + 1, begin + text.size(), height))
+        throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + text + "'");
+}
+
+void flushDiagnostics(core::DiagnosticList& list, const core::SourceManager& sources) {
+    for (const core::Diagnostic& d : list.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
+    list.clear();
+}
+
+int printUnlocatedDiagnostics(const char* command, const core::DiagnosticList& list) {
+    for (const core::Diagnostic& d : list.all())
+        std::cerr << "bumpview " << command << ": " << (d.severity == core::Severity::Error ? "error: " : "warning: ")
+                  << d.message << '\n';
+    return list.hasErrors() ? 1 : 0;
+}
+
+void progress(const char* command, const std::string& message) {
+    if (isatty(STDERR_FILENO)) std::cerr << "bumpview " << command << ": " << message << "...\n";
+}
+
+}  // namespace bumpview

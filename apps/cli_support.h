@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+#include "core/fwd.h"
+
+namespace bumpview {
+/// Parses the --size option's "WIDTHxHEIGHT" (decimal digits only, each side 1..16384);
+/// throws CLI::ValidationError otherwise.
+void parseSizeOption(const std::string& text, int& width, int& height);
+
+/// Prints each diagnostic as `file:line:column: severity: message` on stderr and clears the list.
+void flushDiagnostics(core::DiagnosticList& list, const core::SourceManager& sources);
+
+/// Prints diagnostics that have no source location (images named on the command line: the
+/// path is in the message) as "bumpview COMMAND: error: message". Returns 1 if any is an error.
+int printUnlocatedDiagnostics(const char* command, const core::DiagnosticList& list);
+
+/// "bumpview COMMAND: message..." on stderr, only when stderr is a terminal.
+void progress(const char* command, const std::string& message);
+}  // namespace bumpview
