@@ -17,8 +17,13 @@ set(BUMPVIEW_CORPUS_DIR "${BUMPVIEW_DEFAULT_CORPUS_DIR}" CACHE PATH "folder of t
 # ASan's fast unwinder loses inside libstdc++, so in sanitizer builds they run as a ctest test of
 # their own under the slow unwinder (ASAN_OPTIONS=fast_unwind_on_malloc=0), which costs a lot for
 # allocation-heavy tests and hangs the GL tests; the other tests keep the fast one.
+#
+# COST SECONDS: about what the test (each shard) takes in the sanitizer build. ctest -j starts
+# the costliest tests first, but it knows their times only after a run in the same build folder;
+# on a fresh clone (CI) it would otherwise start them in the order they are declared, and a long
+# test started last leaves one core idle while it finishes.
 function(bumpview_add_test name)
-  cmake_parse_arguments(ARG "" "SHARDS;SLOW_UNWIND" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "SHARDS;SLOW_UNWIND;COST" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main bumpview::warnings)
   target_compile_definitions(${name} PRIVATE
@@ -46,6 +51,9 @@ function(bumpview_add_test name)
     add_test(NAME ${test} COMMAND ${name} --gtest_filter=${filter})
     set_tests_properties(${test} PROPERTIES LABELS "${ARG_LABELS}"
                          ENVIRONMENT "GTEST_TOTAL_SHARDS=${ARG_SHARDS};GTEST_SHARD_INDEX=${index}")
+    if(ARG_COST)
+      set_tests_properties(${test} PROPERTIES COST ${ARG_COST})
+    endif()
   endforeach()
 endfunction()
 

@@ -1,6 +1,6 @@
 // Hostile inputs, driven by tests/hostile/cases.tsv (its header explains the columns).
 // Each world goes through the library pipeline a viewer runs (load, traversal into a
-// WorldView, buildMesh for every shape) and through `bumpview check`; each image through
+// WorldView, a mesh for every geometry) and through `bumpview check`; each image through
 // imaging::loadImage. Large or binary inputs are generated here, not stored.
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -21,6 +21,7 @@
 #include "core/diagnostics.h"
 #include "core/source_file.h"
 #include "geometry/build_mesh.h"
+#include "geometry/mesh_cache.h"
 #include "imaging/image_io.h"
 #include "parser/load.h"
 #include "scene/world_view.h"
@@ -214,12 +215,14 @@ struct PipelineResult {
     bool locationsValid = true;
 };
 
-// What a viewer does before drawing: load, traverse, triangulate every shape (with tangents).
+// What a viewer does before drawing: load, traverse, triangulate every shape (with tangents),
+// each geometry once however often it is USEd (the renderer's MeshCache).
 PipelineResult runPipeline(const std::string& path, const std::optional<std::string>& text = std::nullopt) {
     core::SourceManager sources;
     core::DiagnosticList list;
     const auto scene = text ? parser::loadString(*text, path, sources, list) : parser::loadFile(path, sources, list);
     const scene::WorldView view = scene::buildWorldView(*scene, list);
+    geometry::MeshCache meshes;
     PipelineResult result;
     result.shapes = view.shapes.size();
     for (const scene::ShapeInstance& shape : view.shapes) {
@@ -227,7 +230,7 @@ PipelineResult runPipeline(const std::string& path, const std::optional<std::str
         requirements.tangents = true;
         requirements.tangentSet = shape.requirements.tangentSet;
         requirements.texCoordSets = std::max<std::uint8_t>(shape.requirements.texCoordSets, 1);
-        result.triangles += geometry::buildMesh(*shape.geometry, requirements, list).triangleCount();
+        result.triangles += meshes.get(*shape.geometry, requirements, list).triangleCount();
     }
     for (const core::Diagnostic& d : list.all()) {
         result.diagnostics += core::formatDiagnostic(d, sources) + "\n";
