@@ -5,6 +5,8 @@
 //   divided by the pixel's footprint along its shorter screen direction): one layer per 2
 //   texels of shift at most, so a head-on view marches 1–2 layers where steep marches 10;
 //   Δuv = −s·V.xy / (max(V.z, 0.1)·n).
+// Every height fetch reads that one level (textureLod at the nearest level of the footprint):
+// bilinear where textureGrad would blend two levels on a minified surface.
 // With n > 1 the search is linear: the last layer above the surface (gap g₀ = layer − A > 0)
 // and the first at or below it (g₁ ≤ 0) bracket the crossing. With n = 1 it is a parallax
 // start (Kaneko et al. 2001, iterated as in Premecz 2006): from the last sample above the
@@ -13,8 +15,9 @@
 // t = g₀ / (g₀ − g₁), then the half that still brackets the crossing is kept) replace relief
 // mapping's bisections (Policarpo et al. 2005): on a smooth field each one gains far more
 // than a halving. Only as many as the layer is long (times layerScale): 2 when a layer spans
-// more than 4 texels, 1 above 1 texel, else none; a shift within half a texel takes parallax's
-// guess from the entry without any step. Then the crossing is interpolated inside the final bracket
+// more than 4 texels, 1 above 1 texel, else none; the parallax start adds one step of its own,
+// except on a minified surface (footprint > 1 texel) or for a shift within half a texel, which
+// takes parallax's guess from the entry without any step. Then the crossing is interpolated inside the final bracket
 // (Tatarchuk 2006, POM). When the first sample is already at the surface (A = 1) there is no
 // bracket, the unshifted uv is exact and its texel gives the normal. Taps: at most n + 1 + 2
 // heights, plus 1 normal. spec/techniques.md "relief".
@@ -39,6 +42,21 @@ float reliefLastT = 0.0;
 bool reliefResultIsLastSample = false;
 // The false-position point of the bracket (above, g₀ > 0), (below, g₁ ≤ 0) on the ray:
 // exactly `below` when g₁ = 0.
+// The mip level every height fetch of the march reads, fixed once per pixel: the level of
+// the pixel's footprint along its shorter screen direction (the one the layers are counted
+// in), rounded to the nearest level. A bilinear read of one level where textureGrad blends
+// two on a minified surface (trilinear): half the texels; level 0 wherever a pixel spans at
+// most one texel in some direction, so magnified and foreshortened surfaces read as before.
+float reliefLevel = 0.0;
+float reliefFetchHeight(vec2 uv) {
+    ++bumpTaps;
+#ifdef HAS_HEIGHT_MAP
+    return textureLod(bumpHeightMap, uv, reliefLevel).r;
+#else
+    bumpLastTexel = textureLod(bumpNormalMap, uv, reliefLevel);
+    return bumpLastTexel.a;
+#endif
+}
 float reliefCrossing(float above, float aboveGap, float below, float belowGap) {
     float fraction = aboveGap / (aboveGap - belowGap);
     return fraction >= 1.0 ? below : above + (below - above) * fraction;
@@ -61,21 +79,23 @@ vec2 bumpShiftedUV(BumpSurface s) {
     vec2 texelsDy = bumpUVdy * texels;
     float footprint = min(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy));
     float shiftTexels = length(shiftUV * texels) / (footprint > 1.0 ? sqrt(footprint) : 1.0);
+    reliefLevel = footprint > 1.0 ? floor(0.5 * log2(footprint) + 0.5) : 0.0;
     int layers = bumpLayerCountAtMost(v.z, 8, 24, shiftTexels * 0.5);
     bool linear = layers > 1;
     // Every sample lies on the ray: depth fraction t, uv = entry + t·shiftUV, layer 1 − t,
     // gap g = layer − A. (above, aboveGap): the last sample above the surface (g > 0);
     // (below, belowGap): the first at or below it, once `bracketed`.
     float above = 0.0;
-    float aboveGap = 1.0 - bumpFetchHeight(s.uv);
+    float aboveGap = 1.0 - reliefFetchHeight(s.uv);
     float below = 1.0;
     float belowGap = 0.0;
     bool bracketed = false;
     // Steps after the linear search (with n = 1: all steps, the parallax start's included);
     // the parallax start's first step is skipped when the whole shift is within half a texel,
-    // where parallax's own guess from the entry is as close as the map resolves.
+    // where parallax's own guess from the entry is as close as the map resolves, and on a
+    // minified surface, where a texel of the level is about a pixel (fewer refinements there).
     int steps = reliefRefinements(shiftTexels / float(layers)) +
-                (linear || !(shiftTexels * bumpLayerScale > 0.5) ? 0 : 1);
+                (linear || footprint > 1.0 || !(shiftTexels * bumpLayerScale > 0.5) ? 0 : 1);
     // One loop for the linear search and the refinements: llvmpipe runs a loop until every
     // pixel of its SIMD block is done, so one loop costs the block max(k + r) passes, two
     // loops max(k) + max(r). At most layers + 1 + RELIEF_REFINEMENTS passes.
@@ -86,7 +106,7 @@ vec2 bumpShiftedUV(BumpSurface s) {
         // the height of the last sample above; or the false-position step of the bracket.
         float t = searching ? float(i) / float(layers)
                             : (bracketed ? reliefCrossing(above, aboveGap, below, belowGap) : above + aboveGap);
-        float gap = (1.0 - t) - bumpFetchHeight(s.uv + t * shiftUV);
+        float gap = (1.0 - t) - reliefFetchHeight(s.uv + t * shiftUV);
         reliefLastT = t;
         if (!searching) --steps;
         if (gap > 0.0) {

@@ -3,7 +3,9 @@
 # "Steep quality"): per world and round, every method renders back to back at 800×600 with
 # `bumpview render --stats`; the median frame of each run is printed with the percentage of
 # `none`'s frame rate in the same round (= none ms / method ms) and the load average, then the
-# medians over the rounds. Markdown to stdout.
+# medians over the rounds, of the wall-clock frame and of the process CPU time per frame
+# (`median_frame_cpu`, all threads: what the other jobs of a shared machine distort least).
+# Markdown to stdout.
 #
 #   bench/tradeoff/frame_rate.sh [BUMPVIEW] [ROUNDS] [FRAMES]
 #
@@ -31,9 +33,9 @@ for round in $(seq 1 "$rounds"); do
     for m in "${methods[@]}"; do
       "$bumpview" render "${worlds[$world]}" -o "$out/frame.png" --size 800x600 --frames "$frames" --stats \
         --method "$m" >"$out/stats.json" 2>/dev/null
-      ms=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["times_ms"]["median_frame"])' \
-        "$out/stats.json")
-      printf '%s\t%s\t%s\t%s\t%s\n' "$world" "$round" "$load" "$m" "$ms" >>"$results"
+      times=$(/usr/bin/python3 -c 'import json, sys; t = json.load(open(sys.argv[1]))["times_ms"]
+print(t["median_frame"], t["median_frame_cpu"], sep="\t")' "$out/stats.json")
+      printf '%s\t%s\t%s\t%s\t%s\n' "$world" "$round" "$load" "$m" "$times" >>"$results"
     done
   done
 done
@@ -42,20 +44,24 @@ done
 import statistics, sys
 path, methods = sys.argv[1], sys.argv[2:]
 rows = {}
+cpu = {}
 loads = {}
 for line in open(path):
-    world, round_, load, method, ms = line.split('\t')
+    world, round_, load, method, ms, cpu_ms = line.split('\t')
     rows.setdefault((world, round_), {})[method] = float(ms)
+    cpu.setdefault((world, round_), {})[method] = float(cpu_ms)
     loads[(world, round_)] = load
 others = [m for m in methods if m != 'none']
 print('| world | round | load | none ms | ' + ' | '.join(others) + ' |')
 print('|---|---|---:|---:|' + '---:|' * len(others))
 percent = {}
+cpu_percent = {}
 for (world, round_), ms in rows.items():
     cells = []
     for m in others:
         p = 100.0 * ms['none'] / ms[m]
         percent.setdefault((world, m), []).append(p)
+        cpu_percent.setdefault((world, m), []).append(100.0 * cpu[(world, round_)]['none'] / cpu[(world, round_)][m])
         cells.append(f'{ms[m]:.1f} ({p:.0f} %)')
     print(f'| {world} | {round_} | {loads[(world, round_)]} | {ms["none"]:.1f} | ' + ' | '.join(cells) + ' |')
 print()
@@ -63,4 +69,5 @@ print('| world | ' + ' | '.join(others) + ' |')
 print('|---|' + '---:|' * len(others))
 for world in sorted({w for w, _ in rows}):
     print(f'| {world} (median %) | ' + ' | '.join(f'{statistics.median(percent[(world, m)]):.0f} %' for m in others) + ' |')
+    print(f'| {world} (median CPU %) | ' + ' | '.join(f'{statistics.median(cpu_percent[(world, m)]):.0f} %' for m in others) + ' |')
 EOF
