@@ -5,7 +5,7 @@
 //   divided by the pixel's footprint along its shorter screen direction): one layer per 2
 //   texels of shift at most, so a head-on view marches 1–2 layers where steep marches 10;
 //   Δuv = −s·V.xy / (max(V.z, 0.1)·n).
-// Every height fetch reads that one level (textureLod at the nearest level of the footprint):
+// Every height fetch reads one mip level (textureLod at GL's level of detail rounded down):
 // bilinear where textureGrad would blend two levels on a minified surface.
 // With n > 1 the search is linear: the last layer above the surface (gap g₀ = layer − A > 0)
 // and the first at or below it (g₁ ≤ 0) bracket the crossing. With n = 1 it is a parallax
@@ -42,11 +42,9 @@ float reliefLastT = 0.0;
 bool reliefResultIsLastSample = false;
 // The false-position point of the bracket (above, g₀ > 0), (below, g₁ ≤ 0) on the ray:
 // exactly `below` when g₁ = 0.
-// The mip level every height fetch of the march reads, fixed once per pixel: the level of
-// the pixel's footprint along its shorter screen direction (the one the layers are counted
-// in), rounded to the nearest level. A bilinear read of one level where textureGrad blends
-// two on a minified surface (trilinear): half the texels; level 0 wherever a pixel spans at
-// most one texel in some direction, so magnified and foreshortened surfaces read as before.
+// The mip level every height fetch of the march reads, fixed once per pixel: a bilinear read
+// of one level where textureGrad blends two on a minified surface (trilinear), half the
+// texels; level 0 on a magnified surface, which reads as before.
 float reliefLevel = 0.0;
 float reliefFetchHeight(vec2 uv) {
     ++bumpTaps;
@@ -79,7 +77,10 @@ vec2 bumpShiftedUV(BumpSurface s) {
     vec2 texelsDy = bumpUVdy * texels;
     float footprint = min(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy));
     float shiftTexels = length(shiftUV * texels) / (footprint > 1.0 ? sqrt(footprint) : 1.0);
-    reliefLevel = footprint > 1.0 ? floor(0.5 * log2(footprint) + 0.5) : 0.0;
+    // GL's level of detail (the longer direction) rounded down: the finer of the two levels
+    // textureGrad would blend (level 0 when magnified, or for NaN derivatives).
+    float detail = 0.5 * log2(max(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy)));
+    reliefLevel = detail > 0.0 ? floor(detail) : 0.0;
     int layers = bumpLayerCountAtMost(v.z, 8, 24, shiftTexels * 0.5);
     bool linear = layers > 1;
     // Every sample lies on the ray: depth fraction t, uv = entry + t·shiftUV, layer 1 − t,
