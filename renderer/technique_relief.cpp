@@ -1,8 +1,8 @@
 // "relief": refined occlusion. A search down the view ray with no more layers than the
 // shift needs, then false-position refinement inside the bracket it found:
 //   n = round(min(mix(24, 8, V.z), L / 2)·layerScale) in [1, 64], L = the whole shift
-//   s·|V.xy| / max(V.z, 0.1) in texels of the mip level a minified surface samples (level 0
-//   divided by the pixel's footprint along its shorter screen direction): one layer per 2
+//   s·|V.xy| / max(V.z, 0.1) in texels of the level of a minified pixel's footprint along its
+//   shorter screen direction (level 0 texels divided by that footprint): one layer per 2
 //   texels of shift at most, so a head-on view marches 1–2 layers where steep marches 10;
 //   Δuv = −s·V.xy / (max(V.z, 0.1)·n).
 // Every height fetch reads one mip level (textureLod at GL's level of detail rounded down):
