@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <system_error>
+#include <utility>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -102,6 +103,22 @@ long placeGlyphs(FT_Face face, std::span<const char32_t> text, FT_Int32 flags, D
     return pen;
 }
 
+/// The line box of spec/imaging.md "Fonts" in font units: the highest and the lowest point of
+/// the unscaled outlines of 'W' and 'y', with the baseline in between (Castle Game Engine's
+/// TTextureFontData.RowHeight, TextHeight('Wy'), measured on outlines instead of 20-pixel bitmaps).
+/// {0, 0} when the font has neither glyph.
+std::pair<FT_Pos, FT_Pos> rowBox(FT_Face face) {
+    FT_Pos top = 0, bottom = 0;
+    for (const char32_t c : {U'W', U'y'}) {
+        const FT_UInt glyph = FT_Get_Char_Index(face, c);
+        if (glyph == 0 || FT_Load_Glyph(face, glyph, FT_LOAD_NO_SCALE) != 0) continue;
+        const FT_Glyph_Metrics& metrics = face->glyph->metrics;
+        top = std::max(top, metrics.horiBearingY);
+        bottom = std::min(bottom, metrics.horiBearingY - metrics.height);
+    }
+    return {top, bottom};
+}
+
 }  // namespace
 
 std::vector<char32_t> decodeUtf8(const std::string& text) {
@@ -180,6 +197,10 @@ std::optional<TextRaster> rasterizeText(std::span<const std::string> lines, cons
     raster.padding = options.padding;
     raster.ascent = static_cast<float>(face->ascender) / static_cast<float>(face->units_per_EM);
     raster.descent = -static_cast<float>(face->descender) / static_cast<float>(face->units_per_EM);
+    const auto [rowTop, rowBottom] = rowBox(face.get());
+    const bool hasRow = rowTop > rowBottom;
+    raster.rowAscent = hasRow ? static_cast<float>(rowTop) / static_cast<float>(face->units_per_EM) : raster.ascent;
+    raster.rowDescent = hasRow ? -static_cast<float>(rowBottom) / static_cast<float>(face->units_per_EM) : raster.descent;
     // Measure at the requested size; when the image would be too large, lower the size in
     // proportion and measure again (hinted advances do not scale exactly).
     int pixelsPerEm = std::max(options.pixelsPerEm, 4);

@@ -54,6 +54,11 @@ struct TextRaster {
     int descentPixels = 0;  ///< Band rows below it: the font's descent.
     float ascent = 0.0f;    ///< In em.
     float descent = 0.0f;   ///< In em, positive.
+    /// The line box in em (spec/imaging.md "Fonts"): the top of the outlines of 'W' and 'y' above
+    /// the baseline and their bottom below it (positive); the font's ascent and descent when it has
+    /// neither glyph. FontStyle.size is the height of this box (spec/rendering.md "Text").
+    float rowAscent = 0.0f;
+    float rowDescent = 0.0f;
     std::vector<Line> lines;
 };
 

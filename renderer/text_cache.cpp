@@ -65,8 +65,8 @@ const TextCache::Entry& TextCache::get(const nodes::Node& text, core::Diagnostic
         maxExtent = 0.0f;
     }
     scene::TextMetrics metrics;
-    metrics.ascent = raster->ascent;
-    metrics.descent = raster->descent;
+    metrics.ascent = raster->rowAscent;
+    metrics.descent = raster->rowDescent;
     for (const imaging::TextRaster::Line& line : raster->lines) metrics.advances.push_back(line.advance);
     const scene::TextLayout layout = scene::layoutText(style, metrics, checkedLengths(text, sink), maxExtent);
 

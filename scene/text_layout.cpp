@@ -76,11 +76,16 @@ TextLayout layoutText(const TextStyle& style, const TextMetrics& metrics, std::s
     const std::size_t count = metrics.advances.size();
     if (count == 0) return layout;
 
+    // The line box is size tall (Castle Game Engine's rule, spec/rendering.md "Text"); a font
+    // without one (a zero box) falls back to 1 em = size.
+    const float box = metrics.ascent + metrics.descent;
+    const float perEm = std::isfinite(box) && box > 0.0f ? style.size / box : style.size;
+
     // Widths in local units, after Text.length (per line) and then Text.maxExtent (all lines).
     std::vector<float> widths(count);
-    std::vector<float> xScales(count, style.size);
+    std::vector<float> xScales(count, perEm);
     for (std::size_t i = 0; i < count; ++i) {
-        const float natural = std::max(0.0f, metrics.advances[i]) * style.size;
+        const float natural = std::max(0.0f, metrics.advances[i]) * perEm;
         widths[i] = natural;
         if (i < lengths.size() && std::isfinite(lengths[i]) && lengths[i] > 0.0f && natural > 0.0f) {
             xScales[i] *= lengths[i] / natural;
@@ -98,8 +103,8 @@ TextLayout layoutText(const TextStyle& style, const TextMetrics& metrics, std::s
 
     // Baselines: line i is i·size·spacing below (topToBottom) or above the first.
     const float step = style.size * style.spacing * (style.topToBottom ? -1.0f : 1.0f);
-    const float ascent = metrics.ascent * style.size;
-    const float descent = metrics.descent * style.size;
+    const float ascent = metrics.ascent * perEm;
+    const float descent = metrics.descent * perEm;
     const float lastBaseline = step * static_cast<float>(count - 1);
     const float top = std::max(0.0f, lastBaseline) + ascent;
     const float bottom = std::min(0.0f, lastBaseline) - descent;
@@ -129,7 +134,7 @@ TextLayout layoutText(const TextStyle& style, const TextMetrics& metrics, std::s
         TextLine& line = layout.lines[i];
         line.origin = glm::vec2{left, step * static_cast<float>(i) + shiftY};
         line.xScale = xScales[i];
-        line.yScale = style.size;
+        line.yScale = perEm;
         layout.min.x = first ? left : std::min(layout.min.x, left);
         layout.max.x = first ? left + widths[i] : std::max(layout.max.x, left + widths[i]);
         first = false;

@@ -89,6 +89,27 @@ TEST(RasterizeText, DrawsEachLineInItsBandWithDesignAdvances) {
     EXPECT_EQ(inkIn(*raster, 0, 0, options.padding), 0.0f) << "padding stays transparent";
 }
 
+TEST(RasterizeText, TheLineBoxRunsFromTheTopOfWToTheBottomOfY) {
+    // Outlines in font units (2048 per em): 'W' reaches 1493 in both fonts; 'y' goes down to
+    // -426 in DejaVu Sans Mono and -455 in DejaVu Serif. The font's ascent and descent
+    // (1901, 483) are larger and stay the band of the image.
+    struct Case {
+        const char* family;
+        float descent;
+    };
+    for (const Case& c : {Case{"TYPEWRITER", 426.0f}, Case{"SERIF", 455.0f}}) {
+        SCOPED_TRACE(c.family);
+        std::string error;
+        const auto raster = rasterizeText(std::vector<std::string>{"a"}, chooseFont({{c.family}, false, false}).path,
+                                          false, TextRasterOptions{}, error);
+        ASSERT_TRUE(raster.has_value()) << error;
+        EXPECT_NEAR(raster->rowAscent, 1493.0f / 2048.0f, 1e-5f);
+        EXPECT_NEAR(raster->rowDescent, c.descent / 2048.0f, 1e-5f);
+        EXPECT_NEAR(raster->ascent, 1901.0f / 2048.0f, 1e-5f);
+        EXPECT_NEAR(raster->descent, 483.0f / 2048.0f, 1e-5f);
+    }
+}
+
 TEST(RasterizeText, RightToLeftReversesTheCharacters) {
     const std::string path = chooseFont({{"SANS"}, false, false}).path;
     const std::vector<std::string> line{".W"};

@@ -14,7 +14,7 @@ using testing::SceneBuilder;
 using testing::messages;
 using Messages = std::vector<std::string>;
 
-/// Three lines 4, 2 and 6 em long; ascent 0.75 em, descent 0.25 em.
+/// Three lines 4, 2 and 6 em long; a line box of 1 em (ascent 0.75 em, descent 0.25 em), so 1 em = size.
 TextMetrics threeLines() {
     TextMetrics metrics;
     metrics.advances = {4.0f, 2.0f, 6.0f};
@@ -70,6 +70,26 @@ TEST(TextLayout, SizeScalesAndSpacingSeparatesBaselines) {
     }
     EXPECT_FLOAT_EQ(layout.lines[2].origin.x, -3.0f);  // 6 em at 0.5 units per em
     EXPECT_FLOAT_EQ(layout.max.y, 0.375f);
+}
+
+TEST(TextLayout, TheLineBoxIsSizeTall) {
+    // A font whose line box is 0.8 em (0.6 above the baseline, 0.2 below): 1 em = size / 0.8,
+    // so the glyphs grow while baselines stay size·spacing apart (Castle's rule, spec/rendering.md).
+    TextMetrics metrics = threeLines();
+    metrics.ascent = 0.6f;
+    metrics.descent = 0.2f;
+    const TextLayout layout = layoutText(styleWith(TextJustify::Begin, TextJustify::First, 2.0f), metrics, {}, 0.0f);
+    EXPECT_FLOAT_EQ(layout.lines[0].yScale, 2.5f);
+    EXPECT_FLOAT_EQ(layout.lines[0].xScale, 2.5f);
+    EXPECT_FLOAT_EQ(layout.lines[1].origin.y, -2.0f) << "baselines size·spacing apart";
+    EXPECT_FLOAT_EQ(layout.max.x, 15.0f) << "the 6 em line at 2.5 units per em";
+    EXPECT_FLOAT_EQ(layout.max.y, 1.5f) << "the line box's top: 0.6 em";
+    EXPECT_FLOAT_EQ(layout.min.y, -4.5f) << "the last baseline (-4) minus 0.2 em";
+
+    metrics.ascent = 0.0f;  // a font without a line box: 1 em = size
+    metrics.descent = 0.0f;
+    EXPECT_FLOAT_EQ(layoutText(styleWith(TextJustify::Begin, TextJustify::First, 2.0f), metrics, {}, 0.0f).lines[0].yScale,
+                    2.0f);
 }
 
 TEST(TextLayout, MinorJustificationMovesTheBlock) {
