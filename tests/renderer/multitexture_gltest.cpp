@@ -279,18 +279,18 @@ struct CorpusWorld {
     double minSsim;
 };
 
-// Thresholds: the SSIM measured on Mesa 22.3 llvmpipe (in brackets) minus about 0.03 for
-// other Mesa versions and filtering. What keeps them below 1: Text captions are not drawn
-// (Text is not implemented; most of modes_blend's picture is caption), dot_product has no
-// Viewpoint and Castle frames the scene's bounds while bumpview uses the X3D default view
-// (the boxes are offset by ~20 px), and the deliberate differences of spec/multitexture.md.
-// A broken mode or stage order drops a world well below its threshold (a grey or
-// wrongly coloured quad changes whole 11×11 windows).
+// Thresholds: the SSIM measured on Mesa 22.3 llvmpipe (in brackets, 2026-12-14) minus about
+// 0.02-0.03 for other Mesa versions and filtering. What keeps them below 1: the Text captions'
+// strokes (Castle magnifies 20-pixel hinted glyph bitmaps; the size follows Castle's rule,
+// spec/rendering.md "Text"; most of modes_blend's picture is caption) and the deliberate
+// differences of spec/multitexture.md (DOTPRODUCT3 alpha, BLENDDIFFUSEALPHA). A broken mode or
+// stage order drops a world well below its threshold (a grey or wrongly coloured quad changes
+// whole 11×11 windows).
 constexpr CorpusWorld kCorpusWorlds[] = {
-    {"dot_product.x3dv", 0.77},                      // [0.805]
-    {"dot_product.x3d", 0.77},                       // [0.805]
-    {"modes_and_sources.x3dv", 0.95},                // [0.987]
-    {"modes_blend.x3d", 0.79},                       // [0.826]
+    {"dot_product.x3dv", 0.77},                      // [0.945]
+    {"dot_product.x3d", 0.77},                       // [0.945]
+    {"modes_and_sources.x3dv", 0.97},                // [0.996]
+    {"modes_blend.x3d", 0.845},                      // [0.865]
     {"primitives.x3dv", 0.96},                       // [0.996]
     {"transform_and_coordinates_faces.x3dv", 0.96},  // [0.995]
     {"functions.x3dv", 0.96},                        // [0.995]
