@@ -149,7 +149,7 @@ void runOne(WorldResult& result, const RunOptions& options, Gl& gl, std::size_t 
     core::DiagnosticList diagnostics;
     const auto loadStart = Clock::now();
     const std::unique_ptr<nodes::Scene> scene = parser::loadFile(result.world.path.string(), sources, diagnostics);
-    const scene::WorldView world = scene::buildWorldView(*scene, diagnostics);
+    scene::WorldView world = scene::buildWorldView(*scene, diagnostics);
     result.loadMilliseconds = millisecondsSince(loadStart);
     collectDiagnostics(diagnostics, sources, result);
     collectDiagnostics(referenceDiagnostics, sources, result);
@@ -165,6 +165,17 @@ void runOne(WorldResult& result, const RunOptions& options, Gl& gl, std::size_t 
         return;
     }
 
+    // Without a bound Background the colour behind the shapes is the browser's choice (view3dscene's
+    // differs from bumpview's black): against a screenshot, the world is drawn on the screenshot's
+    // background colour, so blended and antialiased edges mix with it as they do there.
+    result.backgroundFromReference = reference && !world.background && result.referenceKind.ends_with("screenshot");
+    if (result.backgroundFromReference) {
+        const std::array<float, 3> colour = borderColour(*reference);
+        scene::BackgroundInputs background;
+        background.skyColor = {glm::vec3{colour[0], colour[1], colour[2]}};
+        world.background = background;
+    }
+
     renderer::RendererOptions rendererOptions;
     rendererOptions.method = result.method;
     const renderer::Camera camera = renderer::initialCamera(world, world.boundViewpoint, result.width, result.height);
@@ -174,18 +185,11 @@ void runOne(WorldResult& result, const RunOptions& options, Gl& gl, std::size_t 
     result.frameMilliseconds = offscreen.medianFrameMilliseconds();
     collectDiagnostics(diagnostics, sources, result);
 
-    // Without a bound Background the colour behind the shapes is the browser's choice (view3dscene's
-    // differs from bumpview's black): against a screenshot, uncovered pixels take the screenshot's.
-    result.backgroundFromReference = reference && !world.background && result.referenceKind.ends_with("screenshot");
-    const std::array<float, 3> background = result.backgroundFromReference ? borderColour(*reference)
-                                                                           : std::array<float, 3>{};
     imaging::Image render(result.width, result.height, 3);
     for (int y = 0; y < result.height; ++y)
         for (int x = 0; x < result.width; ++x) {
             const std::size_t pixel = static_cast<std::size_t>(y) * result.width + x;
-            const bool repaint = result.backgroundFromReference && !offscreen.covered[pixel];
-            for (int c = 0; c < 3; ++c)
-                render.at(x, y, c) = repaint ? background[c] : static_cast<float>(offscreen.rgba[pixel * 4 + c]) / 255.0f;
+            for (int c = 0; c < 3; ++c) render.at(x, y, c) = static_cast<float>(offscreen.rgba[pixel * 4 + c]) / 255.0f;
         }
 
     result.thresholds = thresholdsFor(options.thresholds, expectation);

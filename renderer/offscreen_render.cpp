@@ -29,23 +29,6 @@ double median(std::vector<double> values) {
     return values[values.size() / 2];
 }
 
-/// 1 where a shape was drawn, row 0 at the top like `rgba`: the depth buffer was written, or the
-/// colour is not the clear colour (blended transparent shapes leave the depth buffer alone).
-std::vector<std::uint8_t> coverage(const OffscreenTarget& target, const std::vector<std::uint8_t>& rgba) {
-    const std::size_t width = static_cast<std::size_t>(target.width());
-    const std::size_t height = static_cast<std::size_t>(target.height());
-    std::vector<float> depth(width * height);
-    target.bind();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, target.width(), target.height(), GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
-    std::vector<std::uint8_t> covered(width * height);
-    for (std::size_t y = 0; y < height; ++y)
-        for (std::size_t x = 0; x < width; ++x)
-            covered[y * width + x] = depth[(height - 1 - y) * width + x] < 1.0f || rgba[(y * width + x) * 4] != 0 ||
-                                     rgba[(y * width + x) * 4 + 1] != 0 || rgba[(y * width + x) * 4 + 2] != 0;
-    return covered;
-}
-
 }  // namespace
 
 double OffscreenRender::medianFrameMilliseconds() const { return median(frameMilliseconds); }
@@ -78,7 +61,6 @@ OffscreenRender renderWorldOffscreen(const scene::WorldView& world, const core::
                     std::max(result.maxBufferUploadsAfterFirstFrame, renderer.statistics().bufferUploadsLastFrame);
         }
         result.rgba = target.readRgba8();
-        result.covered = coverage(target, result.rgba);
         result.statistics = renderer.statistics();
         result.methodUsed = renderer.method();
         result.autoChoices = renderer.autoChoicesLastFrame();

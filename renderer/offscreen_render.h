@@ -17,9 +17,6 @@ namespace bumpview::renderer {
 struct OffscreenRender {
     /// RGBA, 8 bits per channel, camera.width x camera.height, row 0 at the TOP (ready for a PNG).
     std::vector<std::uint8_t> rgba;
-    /// Per pixel, same order: 1 where a shape was drawn (depth below the far plane, or a colour
-    /// other than the black clear colour: blended shapes write no depth), 0 where the clear colour shows.
-    std::vector<std::uint8_t> covered;
     Statistics statistics;
     BumpMethod methodUsed = BumpMethod::None;
     /// With RendererOptions::autoMaxError: each bump-mapped shape's choice in the last frame.
