@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <iterator>
+#include <new>
 
 #include <malloc.h>
 #include <sys/mman.h>
@@ -12,12 +13,29 @@
 namespace bumpview::core {
 
 void adviseHugePages(const void* data, std::size_t bytes) {
-    constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+    constexpr std::uintptr_t kHugePage = kHugePageBytes;
     const auto begin = reinterpret_cast<std::uintptr_t>(data);
     const std::uintptr_t first = (begin + kHugePage - 1) / kHugePage * kHugePage;
     const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
     // madvise(2) needs page-aligned ranges; a partial huge page at either end stays as it is.
     if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+namespace {
+std::align_val_t blockAlignment(std::size_t bytes, std::size_t alignment) {
+    return std::align_val_t{bytes < kHugePageBytes ? alignment : std::max(alignment, kHugePageBytes)};
+}
+}  // namespace
+
+void* allocateHugePageBlock(std::size_t bytes, std::size_t alignment) {
+    void* p = ::operator new(bytes, blockAlignment(bytes, alignment));
+    if (bytes >= kHugePageBytes) adviseHugePages(p, bytes);
+    return p;
+}
+
+// Unsized: clang does not declare sized deallocation unless -fsized-deallocation is given.
+void freeHugePageBlock(void* p, std::size_t bytes, std::size_t alignment) noexcept {
+    ::operator delete(p, blockAlignment(bytes, alignment));
 }
 
 void reserveHugePageHeap(std::size_t reserveBytes) {

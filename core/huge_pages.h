@@ -10,6 +10,22 @@ namespace bumpview::core {
 /// (bench/RESULTS.md). Only advice: ignored where huge pages are off or unsupported.
 void adviseHugePages(const void* data, std::size_t bytes);
 
+/// The size of a transparent huge page on x86-64 and AArch64 with 4 KiB base pages.
+inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+
+/// `bytes` rounded up to whole huge pages when it is at least one huge page, else unchanged.
+constexpr std::size_t hugePageRoundUp(std::size_t bytes) {
+    return bytes < kHugePageBytes ? bytes : (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+}
+
+/// Memory for a block that is about to be filled: blocks of at least one huge page are aligned
+/// to one and advised as above, so with a size from hugePageRoundUp() every page of the block
+/// is a huge page (an unaligned block faults its partial 2 MiB ends in 4 KiB pages). Smaller
+/// blocks are plain aligned operator new. Throws std::bad_alloc like operator new. Free with
+/// freeHugePageBlock(), passing the same size and alignment.
+void* allocateHugePageBlock(std::size_t bytes, std::size_t alignment = __STDCPP_DEFAULT_NEW_ALIGNMENT__);
+void freeHugePageBlock(void* p, std::size_t bytes, std::size_t alignment = __STDCPP_DEFAULT_NEW_ALIGNMENT__) noexcept;
+
 /// Grows the main malloc heap by `reserveBytes` at once and advises huge pages for it, so the
 /// small allocations made afterwards by this thread (ours and the GL driver's: llvmpipe's
 /// buffer objects, vertex arrays and per-frame bin memory) fault 2 MiB at a time and are

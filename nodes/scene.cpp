@@ -16,12 +16,14 @@ Scene::~Scene() {
 
 Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
     if (blocks_.empty() || blocks_.back().used == blocks_.back().capacity) {
-        const std::size_t capacity = blocks_.empty() ? 16 : std::min<std::size_t>(blocks_.back().capacity * 2, 65536);
-        // operator new[] aligns to __STDCPP_DEFAULT_NEW_ALIGNMENT__, enough for Node.
+        const std::size_t wanted = blocks_.empty() ? 16 : std::min<std::size_t>(blocks_.back().capacity * 2, 65536);
+        // Whole huge pages: faulting fresh node memory in 4 KiB pages was most of the time of a
+        // 100k-node world, and unaligned blocks still faulted their partial 2 MiB ends that way.
+        const std::size_t bytes = core::hugePageRoundUp(wanted * sizeof(Node));
         static_assert(alignof(Node) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
-        blocks_.push_back({std::make_unique_for_overwrite<std::byte[]>(capacity * sizeof(Node)), capacity, 0});
-        // Faulting fresh node memory in 4 KiB pages was most of the time of a 100k-node world.
-        core::adviseHugePages(blocks_.back().bytes.get(), capacity * sizeof(Node));
+        auto* memory = static_cast<std::byte*>(core::allocateHugePageBlock(bytes));
+        blocks_.push_back({std::unique_ptr<std::byte[], BlockDeleter>{memory, BlockDeleter{bytes}},
+                           bytes / sizeof(Node), 0});
     }
     NodeBlock& block = blocks_.back();
     Node* node = ::new (block.bytes.get() + block.used * sizeof(Node)) Node{type, loc, &fieldMemory_};
@@ -30,15 +32,14 @@ Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
     return *node;
 }
 
+void Scene::BlockDeleter::operator()(std::byte* p) const noexcept { core::freeHugePageBlock(p, bytes); }
+
 void* Scene::HugePageMemory::do_allocate(std::size_t bytes, std::size_t alignment) {
-    void* p = ::operator new(bytes, std::align_val_t{alignment});
-    core::adviseHugePages(p, bytes);
-    return p;
+    return core::allocateHugePageBlock(bytes, alignment);
 }
 
-// Unsized: clang does not declare sized deallocation unless -fsized-deallocation is given.
-void Scene::HugePageMemory::do_deallocate(void* p, std::size_t /*bytes*/, std::size_t alignment) {
-    ::operator delete(p, std::align_val_t{alignment});
+void Scene::HugePageMemory::do_deallocate(void* p, std::size_t bytes, std::size_t alignment) {
+    core::freeHugePageBlock(p, bytes, alignment);
 }
 
 Node* Scene::findDef(std::string_view name) const {

@@ -123,10 +123,15 @@ public:
     void setUrl(std::string url) { url_ = std::move(url); }
 
 private:
-    /// Nodes live in blocks that double in size (16 up to 65536 nodes), so a big world costs
-    /// a few allocations instead of one per few nodes; they never move.
+    /// Nodes live in blocks that double in size (16 up to about 65536 nodes), so a big world costs
+    /// a few allocations instead of one per few nodes; they never move. Blocks of 2 MiB and more
+    /// are whole huge pages (core::allocateHugePageBlock).
+    struct BlockDeleter {
+        std::size_t bytes = 0;
+        void operator()(std::byte* p) const noexcept;
+    };
     struct NodeBlock {
-        std::unique_ptr<std::byte[]> bytes;
+        std::unique_ptr<std::byte[], BlockDeleter> bytes;
         std::size_t capacity = 0;
         std::size_t used = 0;
     };

@@ -33,11 +33,16 @@ public:
     void releaseBefore(std::size_t offset) const;
 
 private:
-    MappedFile(const char* data, std::size_t size, std::unique_ptr<char[]> owned)
+    struct BufferDeleter {
+        std::size_t bytes = 0;
+        void operator()(char* p) const noexcept;
+    };
+    using Buffer = std::unique_ptr<char[], BufferDeleter>;
+    MappedFile(const char* data, std::size_t size, Buffer owned)
         : data_{data}, size_{size}, owned_{std::move(owned)} {}
     const char* data_;
     std::size_t size_;
-    std::unique_ptr<char[]> owned_;  ///< The text, when read rather than mapped.
+    Buffer owned_;  ///< The text, when read rather than mapped (in huge pages, core::allocateHugePageBlock).
 };
 
 }  // namespace bumpview::parser
