@@ -13,9 +13,10 @@ void adviseHugePages(const void* data, std::size_t bytes);
 /// The size of a transparent huge page on x86-64 and AArch64 with 4 KiB base pages.
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
-/// `bytes` rounded up to whole huge pages when it is at least one huge page, else unchanged.
+/// `bytes` rounded up to whole huge pages when it is at least half a huge page (at most a
+/// quarter of the result is then slack), else unchanged.
 constexpr std::size_t hugePageRoundUp(std::size_t bytes) {
-    return bytes < kHugePageBytes ? bytes : (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    return bytes < kHugePageBytes / 2 ? bytes : (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
 }
 
 /// Memory for a block that is about to be filled: blocks of at least one huge page are aligned

@@ -43,23 +43,24 @@ std::string_view accessTypeName(AccessType access) {
 }
 
 bool accessTypeFromName(std::string_view name, AccessType& out) {
-    struct Entry {
-        std::string_view name;
-        AccessType access;
-    };
-    static constexpr Entry kEntries[] = {
-        {"initializeOnly", AccessType::InitializeOnly}, {"field", AccessType::InitializeOnly},
-        {"inputOnly", AccessType::InputOnly},           {"eventIn", AccessType::InputOnly},
-        {"outputOnly", AccessType::OutputOnly},         {"eventOut", AccessType::OutputOnly},
-        {"inputOutput", AccessType::InputOutput},       {"exposedField", AccessType::InputOutput},
-    };
-    for (const Entry& e : kEntries) {
-        if (e.name == name) {
-            out = e.access;
-            return true;
-        }
+    // The eight spellings have eight different lengths, so one comparison decides: the parser
+    // asks this of every field name it reads.
+    std::string_view spelling;
+    AccessType access{};
+    switch (name.size()) {
+        case 14: spelling = "initializeOnly", access = AccessType::InitializeOnly; break;
+        case 5: spelling = "field", access = AccessType::InitializeOnly; break;
+        case 9: spelling = "inputOnly", access = AccessType::InputOnly; break;
+        case 7: spelling = "eventIn", access = AccessType::InputOnly; break;
+        case 10: spelling = "outputOnly", access = AccessType::OutputOnly; break;
+        case 8: spelling = "eventOut", access = AccessType::OutputOnly; break;
+        case 11: spelling = "inputOutput", access = AccessType::InputOutput; break;
+        case 12: spelling = "exposedField", access = AccessType::InputOutput; break;
+        default: return false;
     }
-    return false;
+    if (name != spelling) return false;
+    out = access;
+    return true;
 }
 
 }  // namespace bumpview::nodes

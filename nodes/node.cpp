@@ -21,13 +21,17 @@ const FieldValue& Node::value(std::size_t index) const {
     return f != nullptr ? f->value : type_->fields()[index].defaultValue;
 }
 
-FieldValue& Node::value(std::size_t index) {
-    BUMPVIEW_ASSERT(index < type_->fields().size(), "nodes::Node::value(): field index out of range");
+Node::StoredField& Node::storedField(std::size_t index) {
     auto it = stored_.begin();
     while (it != stored_.end() && it->index < index) ++it;
     if (it == stored_.end() || it->index != index)
         it = stored_.insert(it, StoredField{static_cast<std::uint16_t>(index), false, type_->fields()[index].defaultValue});
-    return it->value;
+    return *it;
+}
+
+FieldValue& Node::value(std::size_t index) {
+    BUMPVIEW_ASSERT(index < type_->fields().size(), "nodes::Node::value(): field index out of range");
+    return storedField(index).value;
 }
 
 bool Node::isSet(std::size_t index) const {
@@ -38,9 +42,15 @@ bool Node::isSet(std::size_t index) const {
 void Node::markSet(std::size_t index, bool set) {
     BUMPVIEW_ASSERT(index < type_->fields().size(), "nodes::Node::markSet(): field index out of range");
     if (!set && stored(index) == nullptr) return;
-    value(index);
-    for (StoredField& f : stored_)
-        if (f.index == index) f.set = set;
+    storedField(index).set = set;
+}
+
+void Node::setValue(std::size_t index, FieldValue value) {
+    BUMPVIEW_ASSERT(index < type_->fields().size() && value.index() == static_cast<std::size_t>(type_->fields()[index].type),
+                    "nodes::Node::setValue(): no such field, or a value of another type");
+    StoredField& f = storedField(index);
+    f.value = std::move(value);
+    f.set = true;
 }
 
 const Node* Node::effective() const {

@@ -36,6 +36,14 @@ public:
     /// True when the file gave this field explicitly (writers keep exactly those).
     bool isSet(std::size_t index) const;
     void markSet(std::size_t index, bool set = true);
+    /// Stores `value` as the field's value and marks it set, in one step. Expects:
+    /// index < type().fields().size() and a value of the field's type.
+    void setValue(std::size_t index, FieldValue value);
+    /// Makes room for `count` stored fields, so a node whose fields arrive one by one allocates
+    /// once (a parser passes what the last node of the same type stored).
+    void reserveFields(std::size_t count) { stored_.reserve(count); }
+    /// How many fields hold a value of their own (set, or written through value()).
+    std::size_t storedFieldCount() const { return stored_.size(); }
 
     /// Typed access by field name. Expects: the field exists with type T.
     template <class T>
@@ -87,6 +95,8 @@ private:
         FieldValue value;
     };
     const StoredField* stored(std::size_t index) const;
+    /// The stored entry of the field, inserted with a copy of the default if there is none.
+    StoredField& storedField(std::size_t index);
     std::pmr::vector<StoredField> stored_;
     const ProtoDeclaration* proto_ = nullptr;
     MFNode expansion_;

@@ -23,8 +23,8 @@ const FieldSpec* NodeType::findField(std::string_view name) const {
 }
 
 int NodeType::fieldIndex(std::string_view name) const {
-    const auto it = byName_.find(name);
-    return it == byName_.end() ? -1 : it->second;
+    const std::uint16_t* index = byName_.find(name);
+    return index == nullptr ? -1 : *index;
 }
 
 std::vector<std::string_view> NodeType::fieldNames() const {
@@ -59,16 +59,23 @@ bool NodeType::fitsInto(std::string_view allowedTypes) const {
 }
 
 const FieldSpec& NodeType::addField(FieldSpec spec) {
-    BUMPVIEW_ASSERT(byName_.find(spec.name) == byName_.end(), "nodes::NodeType::addField(): duplicate field");
+    BUMPVIEW_ASSERT(byName_.find(spec.name) == nullptr, "nodes::NodeType::addField(): duplicate field");
     spec.index = static_cast<std::uint16_t>(fields_.size());
-    byName_.emplace(spec.name, spec.index);
+    const FieldSpec* before = fields_.data();
     fields_.push_back(std::move(spec));
+    if (fields_.data() == before) {
+        byName_.insert(fields_.back().name, fields_.back().index);
+    } else {
+        // The names moved with the vector (short ones live inside each std::string).
+        byName_.clear();
+        for (const FieldSpec& f : fields_) byName_.insert(f.name, f.index);
+    }
     return fields_.back();
 }
 
 const NodeType* NodeRegistry::find(std::string_view name) const {
-    const auto it = byName_.find(name);
-    return it == byName_.end() ? nullptr : it->second;
+    const NodeType* const* type = byName_.find(name);
+    return type == nullptr ? nullptr : *type;
 }
 
 std::vector<std::string_view> NodeRegistry::concreteNames() const {
@@ -82,7 +89,7 @@ NodeType& NodeRegistry::add(std::unique_ptr<NodeType> type) {
     BUMPVIEW_ASSERT(find(type->name()) == nullptr, "nodes::NodeRegistry::add(): duplicate type");
     NodeType& t = *type;
     types_.push_back(std::move(type));
-    byName_.emplace(t.name(), &t);
+    byName_.insert(t.name(), &t);
     return t;
 }
 

@@ -2,23 +2,16 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "nodes/field_types.h"
+#include "nodes/name_index.h"
 
 namespace bumpview::nodes {
-
-/// Hash for string-keyed maps that are searched with string_view (no temporary std::string).
-struct StringHash {
-    using is_transparent = void;
-    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
-};
 
 /// One field of a node type: name, type, access, default and, for SFNode/MFNode,
 /// which node types it accepts.
@@ -39,6 +32,9 @@ class NodeType {
 public:
     NodeType(std::string name, const NodeType* parent, std::string interfaces, std::string containerField,
              bool isAbstract);
+    /// Not copied: the name index views the field names in place.
+    NodeType(const NodeType&) = delete;
+    NodeType& operator=(const NodeType&) = delete;
 
     const std::string& name() const { return name_; }
     /// Inherited fields come first, in declaration order.
@@ -68,7 +64,7 @@ private:
     std::string containerField_;
     bool isAbstract_;
     std::vector<FieldSpec> fields_;
-    std::unordered_map<std::string, std::uint16_t, StringHash, std::equal_to<>> byName_;
+    NameIndex<std::uint16_t> byName_;  ///< Views of the names in fields_.
 };
 
 /// The built-in node types, declared once in nodes/spec/*.def.
@@ -88,7 +84,7 @@ public:
 
 private:
     std::vector<std::unique_ptr<NodeType>> types_;
-    std::unordered_map<std::string_view, const NodeType*> byName_;
+    NameIndex<const NodeType*> byName_;  ///< Views of the names of types_.
 };
 
 }  // namespace bumpview::nodes

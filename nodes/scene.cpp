@@ -34,12 +34,14 @@ Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
 
 void Scene::BlockDeleter::operator()(std::byte* p) const noexcept { core::freeHugePageBlock(p, bytes); }
 
+// Chunks are rounded up to whole huge pages: the pool's 3.7 MB chunks otherwise faulted their
+// last 1.7 MB in 4 KiB pages. The pool does not use the slack.
 void* Scene::HugePageMemory::do_allocate(std::size_t bytes, std::size_t alignment) {
-    return core::allocateHugePageBlock(bytes, alignment);
+    return core::allocateHugePageBlock(core::hugePageRoundUp(bytes), alignment);
 }
 
 void Scene::HugePageMemory::do_deallocate(void* p, std::size_t bytes, std::size_t alignment) {
-    core::freeHugePageBlock(p, bytes, alignment);
+    core::freeHugePageBlock(p, core::hugePageRoundUp(bytes), alignment);
 }
 
 Node* Scene::findDef(std::string_view name) const {

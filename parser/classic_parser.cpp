@@ -1,5 +1,7 @@
 #include "parser/classic_parser.h"
 
+#include <cstring>
+
 #include "parser/value_parser.h"
 
 namespace bumpview::parser {
@@ -10,6 +12,13 @@ using nodes::FieldType;
 namespace {
 
 std::string quote(std::string_view s) { return "'" + std::string{s} + "'"; }
+
+// word == keyword, with the length known at compile time so the comparison is inlined (these
+// run for every node and statement).
+template <std::size_t N>
+bool is(std::string_view word, const char (&keyword)[N]) {
+    return word.size() == N - 1 && std::memcmp(word.data(), keyword, N - 1) == 0;
+}
 
 class ClassicParser {
 public:
@@ -25,12 +34,12 @@ public:
                 lexer_.skipToken();
                 continue;
             }
-            if (word == "PROFILE") profile();
-            else if (word == "COMPONENT") component();
-            else if (word == "META") meta();
-            else if (word == "UNIT") unit();
-            else if (word == "IMPORT") importStatement(loc);
-            else if (word == "EXPORT") exportStatement(loc);
+            if (is(word, "PROFILE")) profile();
+            else if (is(word, "COMPONENT")) component();
+            else if (is(word, "META")) meta();
+            else if (is(word, "UNIT")) unit();
+            else if (is(word, "IMPORT")) importStatement(loc);
+            else if (is(word, "EXPORT")) exportStatement(loc);
             else statementAfter(word, loc, "a node or a statement");
         }
     }
@@ -38,9 +47,9 @@ public:
 private:
     // Statements allowed in the file, in PROTO bodies and in node bodies (§6.2 of 19776-2).
     bool protoOrRoute(std::string_view word, core::SourceLoc loc) {
-        if (word == "PROTO") proto(loc);
-        else if (word == "EXTERNPROTO") externProto(loc);
-        else if (word == "ROUTE") route(loc);
+        if (is(word, "PROTO")) proto(loc);
+        else if (is(word, "EXTERNPROTO")) externProto(loc);
+        else if (is(word, "ROUTE")) route(loc);
         else return false;
         return true;
     }
@@ -52,7 +61,7 @@ private:
 
     // A node statement whose first word has been read: DEF, USE or a node type.
     void nodeAfter(std::string_view word, core::SourceLoc loc, const char* expected) {
-        if (word == "USE") {
+        if (is(word, "USE")) {
             const core::SourceLoc nameLoc = tokenLoc();
             const std::string_view name = lexer_.identifier();
             if (name.empty()) {
@@ -63,7 +72,7 @@ private:
             return;
         }
         std::string_view defName;
-        if (word == "DEF") {
+        if (is(word, "DEF")) {
             const core::SourceLoc nameLoc = tokenLoc();
             defName = lexer_.identifier();
             if (defName.empty()) {
@@ -78,7 +87,7 @@ private:
                 return;
             }
         }
-        if (word == "NULL" || word == "TRUE" || word == "FALSE" || word == "IS") {
+        if (is(word, "NULL") || is(word, "TRUE") || is(word, "FALSE") || is(word, "IS")) {
             sink_.error(loc, std::string{"expected "} + expected + ", found " + quote(word));
             return;
         }
@@ -247,12 +256,12 @@ private:
         }
         const char* saved = lexer_.position();
         const std::string_view word = lexer_.identifier();
-        if (word == "TRUE" || word == "FALSE" || word == "NULL") return;
-        if (word == "USE") {
+        if (is(word, "TRUE") || is(word, "FALSE") || is(word, "NULL")) return;
+        if (is(word, "USE")) {
             lexer_.identifier();
             return;
         }
-        if (word == "DEF") {
+        if (is(word, "DEF")) {
             lexer_.identifier();
             const std::string_view type = lexer_.identifier();
             if (lexer_.consume('{')) skipBalanced(type, lexer_.loc());

@@ -96,6 +96,8 @@ bool SceneBuilder::beginNode(std::string_view typeName, std::string_view defName
         }
     }
     Node& node = scene_.createNode(*type, loc);
+    FieldCountHint& hint = fieldCountHints_[hintSlot(*type)];
+    if (hint.type == type) node.reserveFields(hint.count);
     if (proto != nullptr) node.setProto(proto);
     if (!defName.empty()) {
         node.setDefName(std::string{defName});
@@ -180,8 +182,7 @@ void SceneBuilder::setFieldValue(FieldValue value) {
     BUMPVIEW_ASSERT(frame.kind == FrameKind::Node && frame.field != nullptr &&
                         value.index() == static_cast<std::size_t>(frame.field->type),
                     "parser::SceneBuilder::setFieldValue(): value does not match the open field");
-    frame.node->value(frame.field->index) = std::move(value);
-    frame.node->markSet(frame.field->index);
+    frame.node->setValue(frame.field->index, std::move(value));
 }
 
 void SceneBuilder::connectIs(std::string_view protoField, core::SourceLoc loc) {
@@ -227,6 +228,28 @@ void SceneBuilder::endField() {
     type.addField(std::move(frame.pending));
 }
 
+namespace {
+// Fibonacci hashing of an address: the top `bits` bits of the product are well mixed.
+std::size_t addressSlot(const void* p, int bits) {
+    return static_cast<std::size_t>((reinterpret_cast<std::uintptr_t>(p) * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+}
+}  // namespace
+
+std::size_t SceneBuilder::hintSlot(const nodes::NodeType& type) { return addressSlot(&type, kFieldCountHintBits); }
+
+bool SceneBuilder::fits(const NodeType& type, const FieldSpec& field) {
+    // fitsInto() walks the type's ancestors and interfaces by name; a world puts the same few
+    // types into the same few fields, so the answers are cached. Only fields with a type list
+    // get here, and only the built-in types have those: immutable specs that live as long as
+    // the program, so an address never comes to mean another field (a PROTO's pending
+    // interface field, whose address is reused, accepts every node).
+    if (field.allowedTypes.empty()) return true;
+    const auto key = reinterpret_cast<std::uintptr_t>(&type) ^ (reinterpret_cast<std::uintptr_t>(&field) * 31);
+    FitCacheEntry& entry = fitCache_[addressSlot(reinterpret_cast<const void*>(key), kFitCacheBits)];
+    if (entry.type != &type || entry.field != &field) entry = {&type, &field, type.fitsInto(field.allowedTypes)};
+    return entry.fits;
+}
+
 bool SceneBuilder::isInline(const nodes::NodeType& type) const {
     for (const nodes::NodeType* t = &type; t != nullptr; t = t->parent())
         if (t == inlineType_) return true;
@@ -237,6 +260,7 @@ void SceneBuilder::endNode() {
     BUMPVIEW_ASSERT(frames_.back().kind == FrameKind::Node, "parser::SceneBuilder::endNode(): no open node");
     Node& node = *frames_.back().node;
     frames_.pop_back();
+    fieldCountHints_[hintSlot(node.type())] = {&node.type(), node.storedFieldCount()};
     if (node.proto() != nullptr) expand(node);
     if (isInline(node.type())) context_.pendingInlines.push_back({&node, &scene_, inlineChain_});
     attach(node, node.loc());
@@ -250,7 +274,7 @@ bool SceneBuilder::checkFits(const Node& node, const FieldSpec& field, std::stri
         return false;
     }
     const Node* effective = node.effective();
-    if (effective == nullptr || effective->type().fitsInto(field.allowedTypes)) return true;
+    if (effective == nullptr || fits(effective->type(), field)) return true;
     std::string expected = field.allowedTypes;
     for (std::size_t at = expected.find(' '); at != std::string::npos; at = expected.find(' ', at + 4))
         expected.replace(at, 1, " or ");
@@ -433,8 +457,7 @@ void SceneBuilder::expand(Node& instance) {
                     current.value(static_cast<std::size_t>(index)).index() == interfaceField.defaultValue.index())
                     argument = &current.value(static_cast<std::size_t>(index));
             }
-            it->second->value(link.nodeField) = *argument;
-            it->second->markSet(link.nodeField);
+            it->second->setValue(link.nodeField, *argument);
         }
         work.insert(work.end(), nested.begin(), nested.end());
     }
@@ -456,6 +479,7 @@ Node* SceneBuilder::copyNode(const Node& source, std::unordered_map<const Node*,
     copies.emplace(&source, &copy);
     copy.setDefName(source.defName());
     copy.setProto(source.proto());
+    copy.reserveFields(source.storedFieldCount());
     const std::size_t fieldCount = source.type().fields().size();
     for (std::size_t i = 0; i < fieldCount; ++i) {
         if (!source.isSet(i)) continue;  // unset fields read the type's default in the copy too

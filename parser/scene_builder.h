@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -113,6 +114,25 @@ private:
     std::vector<Scope> scopes_;
     std::vector<std::unique_ptr<nodes::ProtoDeclaration>> protosInProgress_;
     const nodes::NodeType* inlineType_;
+    /// How many fields the last ended node of a type stored, so the next one of that type
+    /// reserves them at once; a direct-mapped cache by type address (a collision only costs
+    /// a regrowth).
+    struct FieldCountHint {
+        const nodes::NodeType* type = nullptr;
+        std::size_t count = 0;
+    };
+    static constexpr int kFieldCountHintBits = 6;
+    static std::size_t hintSlot(const nodes::NodeType& type);
+    std::array<FieldCountHint, std::size_t{1} << kFieldCountHintBits> fieldCountHints_{};
+    /// type.fitsInto(field.allowedTypes), through a direct-mapped cache.
+    bool fits(const nodes::NodeType& type, const nodes::FieldSpec& field);
+    struct FitCacheEntry {
+        const nodes::NodeType* type = nullptr;
+        const nodes::FieldSpec* field = nullptr;
+        bool fits = false;
+    };
+    static constexpr int kFitCacheBits = 6;
+    std::array<FitCacheEntry, std::size_t{1} << kFitCacheBits> fitCache_{};
     bool stopped_ = false;
 };
 

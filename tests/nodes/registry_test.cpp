@@ -86,6 +86,24 @@ TEST(Node, StartsWithDefaultsAndTracksExplicitFields) {
     EXPECT_EQ(sphere.effective(), &sphere);
 }
 
+TEST(Node, SetValueKeepsFieldsSortedWhateverTheOrder) {
+    Scene scene;
+    Node& material = scene.createNode(*NodeRegistry::standard().find("Material"), {});
+    const auto index = [&](std::string_view name) { return static_cast<std::size_t>(material.type().fieldIndex(name)); };
+    material.reserveFields(1);  // a hint only: more fields than reserved still fit
+    material.setValue(index("transparency"), SFFloat{0.5f});
+    material.setValue(index("diffuseColor"), SFColor{{0.1f, 0.2f, 0.3f}});
+    material.setValue(index("shininess"), SFFloat{0.7f});
+    material.setValue(index("transparency"), SFFloat{0.25f});
+    EXPECT_EQ(material.storedFieldCount(), 3u);
+    EXPECT_EQ(material.get<SFFloat>("transparency"), 0.25f);
+    EXPECT_EQ(material.get<SFFloat>("shininess"), 0.7f);
+    EXPECT_EQ(material.get<SFColor>("diffuseColor").rgb, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_TRUE(material.isSet(index("shininess")));
+    EXPECT_FALSE(material.isSet(index("ambientIntensity")));
+    EXPECT_EQ(material.get<SFFloat>("ambientIntensity"), 0.2f);
+}
+
 TEST(FieldTypes, NamesRoundTrip) {
     for (int i = 0; i < kFieldTypeCount; ++i) {
         FieldType t;
