@@ -25,7 +25,9 @@ TEST(HugePages, LargeBlocksAreAlignedToAHugePageAndWritable) {
         ASSERT_NE(p, nullptr);
         const auto address = reinterpret_cast<std::uintptr_t>(p);
         EXPECT_EQ(address % 64, 0u);
-        if (bytes >= kHugePageBytes) EXPECT_EQ(address % kHugePageBytes, 0u);
+        if (bytes >= kHugePageBytes) {
+            EXPECT_EQ(address % kHugePageBytes, 0u);
+        }
         std::memset(p, 0xab, bytes);
         EXPECT_EQ(static_cast<unsigned char*>(p)[bytes - 1], 0xab);
         freeHugePageBlock(p, bytes, 64);
