@@ -575,12 +575,25 @@ void Renderer::Impl::drawItem(const DrawItem& item, const glm::dmat4& eyeFromWor
     }
     const bool patches = item.technique != nullptr && !item.technique->tessControlSource().empty() &&
                          item.mesh->names.primitive == geometry::Primitive::Triangles;
-    if (patches) glPatchParameteri(GL_PATCH_VERTICES, 3);
     const MeshBuffers& mesh = item.mesh->names;
-    glDrawElementsBaseVertex(patches ? GL_PATCHES : kModes[static_cast<int>(mesh.primitive)], mesh.indexCount,
-                             GL_UNSIGNED_INT,
-                             reinterpret_cast<const void*>(mesh.firstIndex * sizeof(std::uint32_t)), mesh.baseVertex);
-    ++statistics.drawCallsLastFrame;
+    const auto drawElements = [&](GLenum mode, int first, int count) {
+        glDrawElementsBaseVertex(mode, count, GL_UNSIGNED_INT,
+                                 reinterpret_cast<const void*>((mesh.firstIndex + first) * sizeof(std::uint32_t)),
+                                 mesh.baseVertex);
+        ++statistics.drawCallsLastFrame;
+    };
+    if (patches) {
+        // llvmpipe's draw module grows a draw's tessellated output with one realloc per patch,
+        // which is quadratic in the patches of one draw wherever realloc moves the block (always
+        // under ASan; often in glibc). Draws of at most kPatchesPerDraw patches keep it linear:
+        // displace on the demo world, 480x360, 890 -> 710 CPU-ms a frame (bench/RESULTS.md).
+        constexpr int kPatchesPerDraw = 64;
+        glPatchParameteri(GL_PATCH_VERTICES, 3);
+        for (int first = 0; first < mesh.indexCount; first += 3 * kPatchesPerDraw)
+            drawElements(GL_PATCHES, first, std::min(3 * kPatchesPerDraw, mesh.indexCount - first));
+    } else {
+        drawElements(kModes[static_cast<int>(mesh.primitive)], 0, mesh.indexCount);
+    }
     statistics.trianglesLastFrame += item.mesh->triangles;
 }
 
