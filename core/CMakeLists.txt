@@ -8,4 +8,4 @@ add_library(bumpview::core ALIAS bumpview_core)
 target_include_directories(bumpview_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bumpview>)
-target_link_libraries(bumpview_core PRIVATE bumpview::warnings)
+target_link_libraries(bumpview_core PRIVATE bumpview::warnings bumpview::fuzz_coverage)

@@ -16,4 +16,4 @@ add_library(bumpview_geometry
 )
 add_library(bumpview::geometry ALIAS bumpview_geometry)
 find_package(Threads REQUIRED)
-target_link_libraries(bumpview_geometry PUBLIC bumpview::nodes glm::glm PRIVATE Threads::Threads bumpview::warnings)
+target_link_libraries(bumpview_geometry PUBLIC bumpview::nodes glm::glm PRIVATE Threads::Threads bumpview::warnings bumpview::fuzz_coverage)

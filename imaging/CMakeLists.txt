@@ -22,4 +22,4 @@ target_include_directories(bumpview_imaging PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bumpview>)
 target_link_libraries(bumpview_imaging
   PUBLIC bumpview::core
-  PRIVATE PkgConfig::BUMPVIEW_OIIO Freetype::Freetype bumpview::warnings)
+  PRIVATE PkgConfig::BUMPVIEW_OIIO Freetype::Freetype bumpview::warnings bumpview::fuzz_coverage)

@@ -6,4 +6,4 @@ add_library(bumpview_nodes
   scene.cpp
 )
 add_library(bumpview::nodes ALIAS bumpview_nodes)
-target_link_libraries(bumpview_nodes PUBLIC bumpview::core glm::glm PRIVATE bumpview::warnings)
+target_link_libraries(bumpview_nodes PUBLIC bumpview::core glm::glm PRIVATE bumpview::warnings bumpview::fuzz_coverage)

@@ -14,4 +14,4 @@ add_library(bumpview_parser
   xml_reader.cpp
 )
 add_library(bumpview::parser ALIAS bumpview_parser)
-target_link_libraries(bumpview_parser PUBLIC bumpview::nodes PRIVATE ZLIB::ZLIB pugixml::pugixml bumpview::warnings)
+target_link_libraries(bumpview_parser PUBLIC bumpview::nodes PRIVATE ZLIB::ZLIB pugixml::pugixml bumpview::warnings bumpview::fuzz_coverage)

@@ -6,4 +6,4 @@ add_library(bumpview_scene
   world_view.cpp
 )
 add_library(bumpview::scene ALIAS bumpview_scene)
-target_link_libraries(bumpview_scene PUBLIC bumpview::nodes bumpview::core glm::glm PRIVATE bumpview::warnings)
+target_link_libraries(bumpview_scene PUBLIC bumpview::nodes bumpview::core glm::glm PRIVATE bumpview::warnings bumpview::fuzz_coverage)
