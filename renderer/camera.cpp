@@ -8,6 +8,19 @@
 #include "nodes/node.h"
 
 namespace bumpview::renderer {
+namespace {
+
+// X3D: fieldOfView is the angle across the smaller of the two dimensions.
+float verticalFieldOfView(const Camera& camera, float aspect) {
+    const float fov = std::clamp(camera.fieldOfView, 1e-4f, 3.14f);
+    return aspect >= 1.0f ? fov : 2.0f * std::atan(std::tan(fov * 0.5f) / aspect);
+}
+
+float aspectRatio(const Camera& camera) {
+    return static_cast<float>(std::max(camera.width, 1)) / static_cast<float>(std::max(camera.height, 1));
+}
+
+}  // namespace
 
 glm::mat4 Camera::eyeFromWorld() const {
     const glm::mat4 worldFromEye = glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(orientation);
@@ -23,12 +36,8 @@ glm::dmat4 Camera::eyeFromWorldPrecise() const {
 }
 
 glm::mat4 Camera::clipFromEye() const {
-    const float w = static_cast<float>(std::max(width, 1));
-    const float h = static_cast<float>(std::max(height, 1));
-    const float fov = std::clamp(fieldOfView, 1e-4f, 3.14f);
-    // X3D: fieldOfView is the angle across the smaller of the two dimensions.
-    const float verticalFov = w >= h ? fov : 2.0f * std::atan(std::tan(fov * 0.5f) * h / w);
-    return glm::perspective(verticalFov, w / h, nearDistance, farDistance);
+    const float aspect = aspectRatio(*this);
+    return glm::perspective(verticalFieldOfView(*this, aspect), aspect, nearDistance, farDistance);
 }
 
 void fitClipPlanes(Camera& camera, const scene::Bounds& worldBounds) {
@@ -46,8 +55,16 @@ void fitClipPlanes(Camera& camera, const scene::Bounds& worldBounds) {
     }
     const glm::vec3 nearestPoint = glm::clamp(camera.position, worldBounds.min, worldBounds.max);
     const float nearest = glm::length(nearestPoint - camera.position);
+    // The near plane cuts by depth along the view axis, not by distance: a point at distance d
+    // inside the view is at least d · cos(half the diagonal field of view) in front of the eye.
+    // So whatever the camera's orientation (navigation turns it without refitting), nothing of
+    // the world in view is cut, off-axis worlds included.
+    const float aspect = aspectRatio(camera);
+    const float tanVertical = std::tan(verticalFieldOfView(camera, aspect) * 0.5f);
+    const float tanHorizontal = tanVertical * aspect;
+    const float cosCorner = 1.0f / std::sqrt(1.0f + tanVertical * tanVertical + tanHorizontal * tanHorizontal);
     camera.farDistance = std::max(farthest * 1.5f, 1e-3f);
-    camera.nearDistance = std::max(nearest * 0.9f, camera.farDistance / 10000.0f);
+    camera.nearDistance = std::max(nearest * 0.9f * cosCorner, camera.farDistance / 10000.0f);
 }
 
 Camera viewpointCamera(const scene::ViewpointInstance& viewpoint, const scene::Bounds& worldBounds, int width,

@@ -40,7 +40,8 @@ Camera viewpointCamera(const scene::ViewpointInstance& viewpoint, const scene::B
 Camera fitCamera(const scene::Bounds& worldBounds, int width, int height, float fieldOfView = 0.785398f);
 
 /// Near and far planes that enclose `worldBounds` from `camera`'s position: far is 1.5x the
-/// farthest corner, near is 0.9x the nearest point (at least far / 10000).
+/// farthest corner, near is 0.9x the nearest point's distance times the cosine of half the
+/// diagonal field of view, so no orientation cuts the world (at least far / 10000).
 void fitClipPlanes(Camera& camera, const scene::Bounds& worldBounds);
 
 }  // namespace bumpview::renderer

@@ -41,6 +41,24 @@ TEST(Camera, FitCameraStandsTwiceTheAverageSizeInFrontOfTheBox) {
     EXPECT_GT(camera.farDistance, glm::length(camera.position - bounds.min));
 }
 
+TEST(Camera, NearPlaneKeepsAWorldOffToTheSide) {
+    // A flat world 10 in front of the eye (depth) but 11.9 away: near = 0.9 x the distance
+    // (10.7) cut it away entirely.
+    Camera camera;
+    camera.position = glm::vec3(0.0f, 0.0f, 10.0f);
+    camera.width = 800;
+    camera.height = 450;
+    scene::Bounds bounds;
+    bounds.add(glm::vec3(-7.5f, -0.5f, 0.0f));
+    bounds.add(glm::vec3(-6.5f, 0.5f, 0.0f));
+    fitClipPlanes(camera, bounds);
+    // Its nearest corner (x = -6.5) is inside the 800x450 view of the default 45 degrees.
+    const glm::vec4 clip = camera.clipFromEye() * camera.eyeFromWorld() * glm::vec4(-6.5f, 0.5f, 0.0f, 1.0f);
+    EXPECT_LT(std::abs(clip.x / clip.w), 1.0f);
+    EXPECT_LT(camera.nearDistance, 10.0f);
+    EXPECT_LT(std::abs(clip.z / clip.w), 1.0f);
+}
+
 TEST(Camera, FitCameraOfAnEmptyOrPointBox) {
     // No shapes: the X3D default viewpoint position.
     const Camera empty = fitCamera(scene::Bounds{}, 64, 64);
