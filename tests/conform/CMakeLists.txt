@@ -9,7 +9,8 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
   bumpview_add_test(conform_gltest
     SOURCES conform_gltest.cpp
     LIBRARIES bumpview::conform bumpview::core
-    LABELS gl)
+    LABELS gl
+    COST 50)
 
   # The HTML report checked in a real browser (headless Chromium, scripts/setup.sh installs it).
   add_test(NAME conform_report_browser

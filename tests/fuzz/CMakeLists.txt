@@ -17,7 +17,7 @@ function(bumpview_add_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   add_test(NAME fuzz_smoke.${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:${name}> ${BUMPVIEW_FUZZ_SMOKE_SECONDS})
-  set_tests_properties(fuzz_smoke.${name} PROPERTIES LABELS fuzz
+  set_tests_properties(fuzz_smoke.${name} PROPERTIES LABELS fuzz COST ${BUMPVIEW_FUZZ_SMOKE_SECONDS}
                        ENVIRONMENT "BUMPVIEW_CORPUS_DIR=${BUMPVIEW_CORPUS_DIR}")
 endfunction()
 

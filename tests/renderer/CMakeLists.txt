@@ -34,10 +34,11 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
       stability_gltest.cpp
     LIBRARIES renderer_gl_test_context
     LABELS gl
-    # Under ASan its displace cases take most of 530 CPU-seconds (Mesa's tessellator grows its
-    # output with a realloc per patch, which ASan always copies). gtest deals tests to shards
-    # round-robin and every TEST_P has 12 methods, so a shard count prime to 12 spreads them.
-    SHARDS 5)
+    # About 190 s under ASan, in five shards of about 40 s that share the two cores with the
+    # rest. gtest deals tests to shards round-robin and every TEST_P has 12 methods, so a shard
+    # count prime to 12 spreads the slow methods (displace, the steep family).
+    SHARDS 5
+    COST 40)
   # `--method auto`: per-shape, per-frame choice from the measured table (spec/tradeoff.md "Auto").
   bumpview_add_test(renderer_auto_method_gltests
     SOURCES
@@ -53,8 +54,7 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
       technique_displace_gltest.cpp
     LIBRARIES renderer_gl_test_context
     LABELS gl
-    # Three shards put the two slowest displace tests under ASan (MatchesGolden, SphereHasNoPinholes) apart.
-    SHARDS 3)
+    COST 30)
   target_compile_definitions(renderer_fixed_technique_gltests PRIVATE
     BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/technique_ff_output")
   # MultiTexture: per-mode formulas and Castle's multi_texturing worlds (spec/multitexture.md).
@@ -62,7 +62,8 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
     SOURCES
       multitexture_gltest.cpp
     LIBRARIES renderer_gl_test_context
-    LABELS gl)
+    LABELS gl
+    COST 60)
   target_compile_definitions(renderer_multitexture_gltests PRIVATE
     BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/multitexture_output")
   # A baked world renders like the original (spec/geometry.md "Baking").
