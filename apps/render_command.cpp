@@ -149,10 +149,8 @@ void addRenderCommand(CLI::App& app) {
         failed = failed || diagnostics.hasErrors();
         flushDiagnostics(diagnostics, sources);
 
-        imaging::Image image(width, height, 4);
-        for (std::size_t i = 0; i < render.rgba.size(); ++i)
-            image.pixels()[i] = static_cast<float>(render.rgba[i]) / 255.0f;
-        if (!imaging::savePng(image, options->output, diagnostics)) failed = true;
+        if (!imaging::savePng(imaging::imageFromRgba8(render.rgba, width, height, 4), options->output, diagnostics))
+            failed = true;
         flushDiagnostics(diagnostics, sources);
 
         if (options->stats) {

@@ -31,12 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 bool savePixels(const std::vector<std::uint8_t>& pixels, int width, int height, const std::string& path,
                 core::DiagnosticList& diagnostics) {
-    imaging::Image image(width, height, 3);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-            for (int c = 0; c < 3; ++c)
-                image.at(x, y, c) = pixels[(static_cast<std::size_t>(y) * width + x) * 4 + c] / 255.0f;
-    return imaging::savePng(image, path, diagnostics);
+    return imaging::savePng(imaging::imageFromRgba8(pixels, width, height, 3), path, diagnostics);
 }
 
 constexpr const char* kHelp =

@@ -185,12 +185,7 @@ void runOne(WorldResult& result, const RunOptions& options, Gl& gl, std::size_t 
     result.frameMilliseconds = offscreen.medianFrameMilliseconds();
     collectDiagnostics(diagnostics, sources, result);
 
-    imaging::Image render(result.width, result.height, 3);
-    for (int y = 0; y < result.height; ++y)
-        for (int x = 0; x < result.width; ++x) {
-            const std::size_t pixel = static_cast<std::size_t>(y) * result.width + x;
-            for (int c = 0; c < 3; ++c) render.at(x, y, c) = static_cast<float>(offscreen.rgba[pixel * 4 + c]) / 255.0f;
-        }
+    const imaging::Image render = imaging::imageFromRgba8(offscreen.rgba, result.width, result.height, 3);
 
     result.thresholds = thresholdsFor(options.thresholds, expectation);
     std::optional<imaging::CompareResult> comparison;

@@ -47,4 +47,16 @@ unsigned char quantize8(float value) {
     return static_cast<unsigned char>(std::lround(std::min(value, 1.0f) * 255.0f));
 }
 
+Image imageFromRgba8(const std::vector<std::uint8_t>& rgba, int width, int height, int channels) {
+    BUMPVIEW_ASSERT(channels >= 1 && channels <= 4, "imageFromRgba8 takes 1 to 4 channels");
+    Image image(width, height, channels);
+    std::vector<float>& out = image.pixels();
+    const std::size_t count = std::min(rgba.size() / 4, out.size() / static_cast<std::size_t>(channels));
+    for (std::size_t pixel = 0; pixel < count; ++pixel)
+        for (int c = 0; c < channels; ++c)
+            out[pixel * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)] =
+                static_cast<float>(rgba[pixel * 4 + static_cast<std::size_t>(c)]) / 255.0f;
+    return image;
+}
+
 }  // namespace bumpview::imaging

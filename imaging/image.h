@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace bumpview::imaging {
@@ -52,6 +53,11 @@ float linearToSrgb(float linear);
 
 /// Rec. 709 luma of the pixel's stored values: grey for 1-2 channels, 0.2126 R + 0.7152 G + 0.0722 B for 3-4.
 float luma(const Image& image, int x, int y);
+
+/// An image of `channels` (1-4) channels from 8-bit RGBA pixels as a GL read-back gives them
+/// (width x height x 4 bytes, rows in the same order), each code divided by 255. Pixels missing
+/// from a shorter `rgba` stay 0.
+Image imageFromRgba8(const std::vector<std::uint8_t>& rgba, int width, int height, int channels);
 
 /// Integer 8-bit code of a value in [0, 1]: round(clamp(v, 0, 1) * 255).
 unsigned char quantize8(float value);
