@@ -5,8 +5,8 @@
 //   shorter screen direction (level 0 texels divided by that footprint): one layer per 2
 //   texels of shift at most, so a head-on view marches 1–2 layers where steep marches 10;
 //   Δuv = −s·V.xy / (max(V.z, 0.1)·n).
-// Every height fetch reads one mip level (textureLod at GL's level of detail rounded down):
-// bilinear where textureGrad would blend two levels on a minified surface.
+// Every height fetch, and the normal fetch, reads one mip level (textureLod at GL's level of
+// detail rounded down): bilinear where textureGrad would blend two levels on a minified surface.
 // With n > 1 the search is linear: the last layer above the surface (gap g₀ = layer − A > 0)
 // and the first at or below it (g₁ ≤ 0) bracket the crossing. With n = 1 it is a parallax
 // start (Kaneko et al. 2001, iterated as in Premecz 2006): from the last sample above the
@@ -19,8 +19,9 @@
 // except on a minified surface (footprint > 1 texel) or for a shift within half a texel, which
 // takes parallax's guess from the entry without any step. Then the crossing is interpolated inside the final bracket
 // (Tatarchuk 2006, POM). When the first sample is already at the surface (A = 1) there is no
-// bracket, the unshifted uv is exact and its texel gives the normal. Taps: at most n + 1 + 2
-// heights, plus 1 normal. spec/techniques.md "relief".
+// bracket, the unshifted uv is exact and its texel gives the normal; so does the last sample's
+// texel wherever the result lies within half a pixel and half a level texel of it. Taps: at
+// most n + 1 + 2 heights, plus 1 normal. spec/techniques.md "relief".
 #include "internal/height_technique.h"
 #include "internal/techniques.h"
 
@@ -36,10 +37,12 @@ int reliefRefinements(float bracketTexels) {
     float effort = bracketTexels * bumpLayerScale;
     return effort > 4.0 ? RELIEF_REFINEMENTS : (effort > 1.0 ? 1 : 0);
 }
-// The ray parameter of the last height fetch; where the result is that sample (the entry at
-// the surface, A = 1, or a bracket ending exactly on the surface) its texel holds the normal.
+// The ray parameter of the last height fetch. Its texel gives the result's normal where the
+// result lies within half a pixel and half a texel of the march level of that sample (exactly
+// on it: the entry at the surface, A = 1, or a bracket ending on the surface; or a minified
+// pixel whose shift is a fraction of a texel of its level): no fetch resolves more there.
 float reliefLastT = 0.0;
-bool reliefResultIsLastSample = false;
+bool reliefNormalFromLastTexel = false;
 // The false-position point of the bracket (above, g₀ > 0), (below, g₁ ≤ 0) on the ray:
 // exactly `below` when g₁ = 0.
 // The mip level every height fetch of the march reads, fixed once per pixel: a bilinear read
@@ -76,11 +79,14 @@ vec2 bumpShiftedUV(BumpSurface s) {
     vec2 texelsDx = bumpUVdx * texels;
     vec2 texelsDy = bumpUVdy * texels;
     float footprint = min(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy));
-    float shiftTexels = length(shiftUV * texels) / (footprint > 1.0 ? sqrt(footprint) : 1.0);
+    float shiftLength = length(shiftUV * texels);
+    float shiftTexels = shiftLength / (footprint > 1.0 ? sqrt(footprint) : 1.0);
     // GL's level of detail (the longer direction) rounded down: the finer of the two levels
     // textureGrad would blend (level 0 when magnified, or for NaN derivatives).
     float detail = 0.5 * log2(max(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy)));
     reliefLevel = detail > 0.0 ? floor(detail) : 0.0;
+    // Half a texel of that level and half a pixel (along the shorter direction), in level-0 texels.
+    float reuseTexels = 0.5 * min(exp2(reliefLevel), sqrt(footprint));
     int layers = bumpLayerCountAtMost(v.z, 8, 24, shiftTexels * 0.5);
     bool linear = layers > 1;
     // Every sample lies on the ray: depth fraction t, uv = entry + t·shiftUV, layer 1 − t,
@@ -122,7 +128,7 @@ vec2 bumpShiftedUV(BumpSurface s) {
     // Interpolated inside the final bracket (POM); without one, parallax's guess from the last
     // sample above (0 at the entry when it is at the surface).
     float t = bracketed ? reliefCrossing(above, aboveGap, below, belowGap) : above + max(aboveGap, 0.0);
-    reliefResultIsLastSample = t == reliefLastT;
+    reliefNormalFromLastTexel = t == reliefLastT || abs(t - reliefLastT) * shiftLength <= reuseTexels;
     return t > 0.0 ? s.uv + t * shiftUV : s.uv;
 }
 vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) {
@@ -131,9 +137,13 @@ vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) {
 #else
     // A loop of at most one pass where an if would do: llvmpipe (Mesa 22.3) runs both sides of
     // an if for its whole SIMD block, but skips a loop that no pixel of the block enters, so a
-    // block whose pixels all reuse their last texel (flat tops) makes no normal fetch.
+    // block whose pixels all reuse their last texel (flat tops, small shifts) makes no normal
+    // fetch. The fetch reads the march's level, as the reused texel does.
     vec4 texel = bumpLastTexel;
-    for (int i = reliefResultIsLastSample ? 1 : 0; i < 1; ++i) texel = bumpFetchNormalTexel(uv);
+    for (int i = reliefNormalFromLastTexel ? 1 : 0; i < 1; ++i) {
+        ++bumpTaps;
+        texel = textureLod(bumpNormalMap, uv, reliefLevel);
+    }
     return bumpDecodedNormal(s, texel);
 #endif
 }
