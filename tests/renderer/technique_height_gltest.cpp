@@ -347,7 +347,8 @@ TEST(SteepShadow, ShadowRemovesOnlyThatLightsDiffuse) {
 // quad (V.z ≈ 1) with a colour texture, for a map at the polygon (A = 1) and one all
 // at the deepest point (A = 0), lit head-on by one light; spec/techniques.md "Cost".
 // A = 0 head-on: steep marches all round(mix(30, 10, 1)) = 10 layers (11 heights),
-// relief's parallax start makes one step from the entry (the shift is nil at the centre),
+// relief takes parallax's guess from the entry without a step (the shift is nil at the
+// centre, far within half a pixel, so the entry's texel also gives the normal: no fetch),
 // steep-shadow adds round(mix(24, 8, 1)) − 1 = 7 shadow steps, castle-steep's float steps end
 // after 10 or 11 decrements. The steep family and relief read the normal from the height
 // texel at their result (no normal fetch; at A = 1 that is the entry); castle-steep, like
@@ -365,7 +366,7 @@ TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
         {BumpMethod::None, 1, 1, 1},         {BumpMethod::Normal, 2, 2, 2},
         {BumpMethod::Parallax, 3, 3, 3},     {BumpMethod::ParallaxLimited, 3, 3, 3},
         {BumpMethod::Steep, 2, 12, 12},      {BumpMethod::SteepShadow, 2, 19, 19},
-        {BumpMethod::Relief, 2, 3, 4},       {BumpMethod::CastleSteep, 3, 13, 14},
+        {BumpMethod::Relief, 2, 2, 2},       {BumpMethod::CastleSteep, 3, 13, 14},
     };
     constexpr int kSize = 32;
     for (const TapCase& c : kCases) {
