@@ -39,25 +39,30 @@ int reliefRefinements(float bracketTexels) {
 }
 // The ray parameter of the last height fetch. Its texel gives the result's normal where the
 // result lies within half a pixel and half a texel of the march level of that sample (exactly
-// on it: the entry at the surface, A = 1, or a bracket ending on the surface; or a minified
-// pixel whose shift is a fraction of a texel of its level): no fetch resolves more there.
+// on it: the entry at the surface, A = 1, or a bracket ending on the surface; or a shift
+// smaller than that): no fetch resolves more there.
 float reliefLastT = 0.0;
 bool reliefNormalFromLastTexel = false;
-// The false-position point of the bracket (above, g₀ > 0), (below, g₁ ≤ 0) on the ray:
-// exactly `below` when g₁ = 0.
-// The mip level every height fetch of the march reads, fixed once per pixel: a bilinear read
+// The mip level every height fetch of the march (and the normal fetch) reads, fixed once per pixel: a bilinear read
 // of one level where textureGrad blends two on a minified surface (trilinear), half the
 // texels; level 0 on a magnified surface, which reads as before.
 float reliefLevel = 0.0;
-float reliefFetchHeight(vec2 uv) {
+// The normal map's texel at `uv` in that level: one fetch.
+vec4 reliefFetchNormalTexel(vec2 uv) {
     ++bumpTaps;
+    return textureLod(bumpNormalMap, uv, reliefLevel);
+}
+float reliefFetchHeight(vec2 uv) {
 #ifdef HAS_HEIGHT_MAP
+    ++bumpTaps;
     return textureLod(bumpHeightMap, uv, reliefLevel).r;
 #else
-    bumpLastTexel = textureLod(bumpNormalMap, uv, reliefLevel);
+    bumpLastTexel = reliefFetchNormalTexel(uv);
     return bumpLastTexel.a;
 #endif
 }
+// The false-position point of the bracket (above, g₀ > 0), (below, g₁ ≤ 0) on the ray:
+// exactly `below` when g₁ = 0.
 float reliefCrossing(float above, float aboveGap, float below, float belowGap) {
     float fraction = aboveGap / (aboveGap - belowGap);
     return fraction >= 1.0 ? below : above + (below - above) * fraction;
@@ -140,10 +145,7 @@ vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) {
     // block whose pixels all reuse their last texel (flat tops, small shifts) makes no normal
     // fetch. The fetch reads the march's level, as the reused texel does.
     vec4 texel = bumpLastTexel;
-    for (int i = reliefNormalFromLastTexel ? 1 : 0; i < 1; ++i) {
-        ++bumpTaps;
-        texel = textureLod(bumpNormalMap, uv, reliefLevel);
-    }
+    for (int i = reliefNormalFromLastTexel ? 1 : 0; i < 1; ++i) texel = reliefFetchNormalTexel(uv);
     return bumpDecodedNormal(s, texel);
 #endif
 }
