@@ -25,6 +25,9 @@ set(BUMPVIEW_CORPUS_DIR "${BUMPVIEW_DEFAULT_CORPUS_DIR}" CACHE PATH "folder of t
 function(bumpview_add_test name)
   cmake_parse_arguments(ARG "" "SHARDS;SLOW_UNWIND;COST" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  # One translation unit per test executable: most of a test file's compile time is GoogleTest's,
+  # GLM's and the module headers, parsed once instead of once per file (CI builds everything twice).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main bumpview::warnings)
   target_compile_definitions(${name} PRIVATE
     BUMPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -27,6 +27,15 @@ const std::filesystem::path kOutputDir = BUMPVIEW_TEST_OUTPUT_DIR;
 
 }  // namespace
 
+const std::string kQuads = (kDataDir / "quads.x3dv").string();
+const std::string kFlatMap = "PixelTexture { image 1 1 4 0x8080FFFF }";
+
+renderer::RendererOptions withMethod(renderer::BumpMethod method) {
+    renderer::RendererOptions options;
+    options.method = method;
+    return options;
+}
+
 RenderResult renderWithOptions(LoadedWorld& world, const renderer::RendererOptions& options, int frames,
                                const std::vector<glm::quat>& rotations) {
     RenderResult result;
@@ -48,12 +57,7 @@ RenderResult renderWithOptions(LoadedWorld& world, const renderer::RendererOptio
 }
 
 imaging::Image toImage(const std::vector<std::uint8_t>& rgba, int width, int height) {
-    imaging::Image image(width, height, 3);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-            for (int c = 0; c < 3; ++c)
-                image.at(x, y, c) = rgba[(static_cast<std::size_t>(y) * width + x) * 4 + c] / 255.0f;
-    return image;
+    return imaging::imageFromRgba8(rgba, width, height, 3);
 }
 
 void expectMatchesGolden(const std::string& name, const imaging::Image& actual) {

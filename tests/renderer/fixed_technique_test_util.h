@@ -19,6 +19,15 @@ namespace bumpview::testing {
 constexpr int kFixedWidth = 320;
 constexpr int kFixedHeight = 240;
 
+/// The goldens' world: tests/data/techniques_ff/quads.x3dv.
+extern const std::string kQuads;
+
+/// Height 1 everywhere and the normal (0.004, 0.004, 1): nothing to bump.
+extern const std::string kFlatMap;
+
+/// Default renderer options with `method`.
+renderer::RendererOptions withMethod(renderer::BumpMethod method);
+
 /// Renders `frames` frames of the world's first viewpoint with `options`; with
 /// `rotations`, frame i (i ≥ 1) rotates the lights by rotations[i - 1] first.
 RenderResult renderWithOptions(LoadedWorld& world, const renderer::RendererOptions& options, int frames = 1,

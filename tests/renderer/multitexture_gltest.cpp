@@ -287,8 +287,8 @@ struct CorpusWorld {
 // stage order drops a world well below its threshold (a grey or wrongly coloured quad changes
 // whole 11×11 windows).
 constexpr CorpusWorld kCorpusWorlds[] = {
-    {"dot_product.x3dv", 0.77},                      // [0.945]
-    {"dot_product.x3d", 0.77},                       // [0.945]
+    {"dot_product.x3dv", 0.92},                      // [0.945]
+    {"dot_product.x3d", 0.92},                       // [0.945]
     {"modes_and_sources.x3dv", 0.97},                // [0.996]
     {"modes_blend.x3d", 0.845},                      // [0.865]
     {"primitives.x3dv", 0.96},                       // [0.996]
@@ -314,11 +314,7 @@ TEST_P(MultiTextureCorpus, LooksLikeCastleReference) {
     const RenderResult result = renderWorld(*loaded, kWidth, kHeight);
     EXPECT_EQ(result.glErrors, "");
     ASSERT_EQ(result.rgba8.size(), static_cast<std::size_t>(kWidth) * kHeight * 4);
-    imaging::Image actual(kWidth, kHeight, 3);
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x)
-            for (int c = 0; c < 3; ++c)
-                actual.at(x, y, c) = result.rgba8[(static_cast<std::size_t>(y) * kWidth + x) * 4 + c] / 255.0f;
+    const imaging::Image actual = imaging::imageFromRgba8(result.rgba8, kWidth, kHeight, 3);
     const std::string stem = file.substr(0, file.find('.'));
     core::DiagnosticList list;
     const auto reference = imaging::loadImage(dir / (stem + "_screen.png"), list, {});

@@ -9,7 +9,7 @@
 namespace bumpview::testing {
 namespace {
 
-constexpr int kWidth = 96, kHeight = 64;
+constexpr int kTeapotWidth = 96, kTeapotHeight = 64;
 
 std::string teapotWorld(bool withTeapot) {
     const std::string textures = std::string(BUMPVIEW_SOURCE_DIR) + "/worlds/textures/";
@@ -38,13 +38,13 @@ TEST_P(TeapotRender, DrawsTheTeapotWithoutGlErrors) {
     auto world = loadWorldString(teapotWorld(true));
     auto empty = loadWorldString(teapotWorld(false));
     EXPECT_EQ(world->messages(), "");
-    const RenderResult teapot = renderWorld(*world, kWidth, kHeight, GetParam());
-    const RenderResult background = renderWorld(*empty, kWidth, kHeight, GetParam());
-    const RenderResult plain = renderWorld(*world, kWidth, kHeight, renderer::BumpMethod::None);
+    const RenderResult teapot = renderWorld(*world, kTeapotWidth, kTeapotHeight, GetParam());
+    const RenderResult background = renderWorld(*empty, kTeapotWidth, kTeapotHeight, GetParam());
+    const RenderResult plain = renderWorld(*world, kTeapotWidth, kTeapotHeight, renderer::BumpMethod::None);
     EXPECT_EQ(teapot.glErrors, "");
     ASSERT_EQ(teapot.rgba8.size(), background.rgba8.size());
     // The teapot covers a good part of the frame, and the normal map changes its shading.
-    const std::size_t pixels = std::size_t{kWidth} * kHeight;
+    const std::size_t pixels = std::size_t{kTeapotWidth} * kTeapotHeight;
     const std::size_t covered = differingPixels(teapot, background);
     EXPECT_GT(covered, pixels / 5);
     EXPECT_LT(covered, pixels * 4 / 5);

@@ -13,12 +13,6 @@ namespace {
 
 using renderer::BumpMethod;
 
-renderer::RendererOptions withMethod(BumpMethod method) {
-    renderer::RendererOptions options;
-    options.method = method;
-    return options;
-}
-
 std::size_t litPixels(const std::vector<std::uint8_t>& rgba) {
     std::size_t count = 0;
     for (std::size_t i = 0; i < rgba.size(); i += 4)

@@ -15,15 +15,6 @@ namespace {
 
 using renderer::BumpMethod;
 
-const std::string kQuads =
-    (std::filesystem::path(BUMPVIEW_SOURCE_DIR) / "tests/data/techniques_ff/quads.x3dv").string();
-const std::string kFlatMap = "PixelTexture { image 1 1 4 0x8080FFFF }";
-
-renderer::RendererOptions withMethod(BumpMethod method) {
-    renderer::RendererOptions options;
-    options.method = method;
-    return options;
-}
 
 class Dot3 : public ::testing::TestWithParam<BumpMethod> {};
 

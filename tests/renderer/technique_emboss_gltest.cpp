@@ -15,10 +15,6 @@ namespace {
 using renderer::BumpMethod;
 using renderer::EmbossVariant;
 
-const std::string kQuads =
-    (std::filesystem::path(BUMPVIEW_SOURCE_DIR) / "tests/data/techniques_ff/quads.x3dv").string();
-// Height 1 everywhere and the normal (0.004, 0.004, 1): nothing to emboss.
-const std::string kFlatMap = "PixelTexture { image 1 1 4 0x8080FFFF }";
 
 renderer::RendererOptions emboss(EmbossVariant variant) {
     renderer::RendererOptions options;

@@ -446,11 +446,7 @@ TEST(HeightTechniqueGolden, MatchesWithinThresholds) {
         const RenderResult result = renderWorld(*loaded, kWidth, kHeight, g.method);
         EXPECT_EQ(result.glErrors, "");
         EXPECT_EQ(loaded->diagnostics.warningCount(), 0u) << loaded->messages();
-        imaging::Image actual(kWidth, kHeight, 3);
-        for (int y = 0; y < kHeight; ++y)
-            for (int x = 0; x < kWidth; ++x)
-                for (int c = 0; c < 3; ++c)
-                    actual.at(x, y, c) = result.rgba8[(static_cast<std::size_t>(y) * kWidth + x) * 4 + c] / 255.0f;
+        const imaging::Image actual = imaging::imageFromRgba8(result.rgba8, kWidth, kHeight, 3);
         const std::filesystem::path goldenPath = kDataDir / (name + ".png");
         core::DiagnosticList list;
         if (std::getenv("BUMPVIEW_UPDATE_GOLDEN") != nullptr) {

@@ -11,8 +11,8 @@
 namespace bumpview::testing {
 namespace {
 
-constexpr int kWidth = 96;
-constexpr int kHeight = 64;
+constexpr int kTextWidth = 96;
+constexpr int kTextHeight = 64;
 
 /// A red Text "HHH" of size 3 at the origin, seen from (0 0 10) looking down -z.
 std::string textWorld(const std::string& fontStyleFields) {
@@ -26,15 +26,15 @@ struct Ink {
     int left = 0;   ///< Red pixels left of the centre column.
     int right = 0;  ///< Red pixels right of it.
     int other = 0;  ///< Pixels that are neither background nor red.
-    int top = kHeight;     ///< First row with red.
+    int top = kTextHeight;     ///< First row with red.
     int bottom = -1;       ///< Last row with red.
 };
 
 Ink inkOf(const RenderResult& result) {
     Ink ink;
-    for (int y = 0; y < kHeight; ++y) {
-        for (int x = 0; x < kWidth; ++x) {
-            const std::uint8_t* p = &result.rgba8[(static_cast<std::size_t>(y) * kWidth + x) * 4];
+    for (int y = 0; y < kTextHeight; ++y) {
+        for (int x = 0; x < kTextWidth; ++x) {
+            const std::uint8_t* p = &result.rgba8[(static_cast<std::size_t>(y) * kTextWidth + x) * 4];
             if (p[0] == 0 && p[1] == 0 && p[2] == 0) continue;
             // Glyph edges blend red into the black background: red, with no green or blue.
             if (p[1] > 8 || p[2] > 8) {
@@ -42,7 +42,7 @@ Ink inkOf(const RenderResult& result) {
                 continue;
             }
             if (p[0] < 128) continue;
-            (x < kWidth / 2 ? ink.left : ink.right)++;
+            (x < kTextWidth / 2 ? ink.left : ink.right)++;
             ink.top = std::min(ink.top, y);
             ink.bottom = std::max(ink.bottom, y);
         }
@@ -54,7 +54,7 @@ TEST(TextRender, BeginJustifiedTextIsDrawnInItsMaterialColourRightOfTheOrigin) {
     if (!ensureGlContext()) return;
     auto world = loadWorldString(textWorld(""));
     ASSERT_EQ(world->world.shapes.size(), 1u) << world->messages();
-    const RenderResult result = renderWorld(*world, kWidth, kHeight);
+    const RenderResult result = renderWorld(*world, kTextWidth, kTextHeight);
     EXPECT_EQ(result.glErrors, "");
     EXPECT_EQ(world->messages(), "");
     const Ink ink = inkOf(result);
@@ -62,8 +62,8 @@ TEST(TextRender, BeginJustifiedTextIsDrawnInItsMaterialColourRightOfTheOrigin) {
     EXPECT_EQ(ink.left, 0) << "BEGIN: the text starts at x = 0 and runs right";
     EXPECT_EQ(ink.other, 0);
     // The first baseline is y = 0 (the centre row); capitals stand on it.
-    EXPECT_LE(ink.bottom, kHeight / 2);
-    EXPECT_LT(ink.top, kHeight / 2 - 10);
+    EXPECT_LE(ink.bottom, kTextHeight / 2);
+    EXPECT_LT(ink.top, kTextHeight / 2 - 10);
     EXPECT_EQ(result.statistics.texturesUploaded, 1u);
     EXPECT_EQ(result.statistics.meshesUploaded, 1u);
 }
@@ -72,13 +72,13 @@ TEST(TextRender, MiddleAndEndJustificationMoveTheText) {
     if (!ensureGlContext()) return;
     auto middle = loadWorldString(textWorld("justify [\"MIDDLE\", \"MIDDLE\"]"));
     auto end = loadWorldString(textWorld("justify \"END\""));
-    const Ink centred = inkOf(renderWorld(*middle, kWidth, kHeight));
-    const Ink leftOfOrigin = inkOf(renderWorld(*end, kWidth, kHeight));
+    const Ink centred = inkOf(renderWorld(*middle, kTextWidth, kTextHeight));
+    const Ink leftOfOrigin = inkOf(renderWorld(*end, kTextWidth, kTextHeight));
     EXPECT_GT(centred.left, 50);
     EXPECT_GT(centred.right, 50);
     EXPECT_LT(std::abs(centred.left - centred.right), (centred.left + centred.right) / 5) << "centred on x = 0";
-    EXPECT_GT(centred.bottom, kHeight / 2) << "minor MIDDLE: the block's centre is at y = 0";
-    EXPECT_LT(centred.top, kHeight / 2);
+    EXPECT_GT(centred.bottom, kTextHeight / 2) << "minor MIDDLE: the block's centre is at y = 0";
+    EXPECT_LT(centred.top, kTextHeight / 2);
     EXPECT_GT(leftOfOrigin.left, 100);
     EXPECT_EQ(leftOfOrigin.right, 0) << "END: the text ends at x = 0";
 }
@@ -86,7 +86,7 @@ TEST(TextRender, MiddleAndEndJustificationMoveTheText) {
 TEST(TextRender, AnUnknownFamilyIsWarnedAndDrawnInSerif) {
     if (!ensureGlContext()) return;
     auto world = loadWorldString(textWorld("family \"NoSuchFamily\""));
-    const Ink ink = inkOf(renderWorld(*world, kWidth, kHeight));
+    const Ink ink = inkOf(renderWorld(*world, kTextWidth, kTextHeight));
     EXPECT_EQ(world->messages(),
               "<in>:5:42: warning: 'FontStyle': no installed font for 'family' 'NoSuchFamily'; using 'SERIF'\n");
     EXPECT_GT(ink.right, 100);
@@ -100,8 +100,8 @@ TEST(TextRender, StaticFramesUploadNothing) {
     const std::size_t buffers = renderer.statistics().bufferUploads;
     const std::size_t textures = renderer.statistics().texturesUploaded;
     EXPECT_EQ(textures, 1u);
-    renderer::OffscreenTarget target(kWidth, kHeight);
-    const renderer::Camera camera = renderer::initialCamera(world->world, -1, kWidth, kHeight);
+    renderer::OffscreenTarget target(kTextWidth, kTextHeight);
+    const renderer::Camera camera = renderer::initialCamera(world->world, -1, kTextWidth, kTextHeight);
     for (int frame = 0; frame < 3; ++frame) {
         target.bind();
         renderer.drawFrame(camera);
