@@ -33,6 +33,57 @@ template <> constexpr int kComponents<glm::dvec2> = 2;
 template <> constexpr int kComponents<glm::dvec3> = 3;
 template <> constexpr int kComponents<glm::dvec4> = 4;
 
+// The fast paths of the element readers, straight on the text: each returns the end of what it
+// read, or nullptr when the general reader must decide (it then also reports any error).
+inline const char* fastNumber(const char* p, const char* end, float& out) {
+    if (p < end && *p == '+') ++p;
+    return parseShortDecimal(p, end, out);
+}
+inline const char* fastNumber(const char* p, const char* end, double& out) {
+    if (p < end && *p == '+') ++p;
+    return parseShortDecimal(p, end, out);
+}
+// Plain decimal digits without a leading zero, in range.
+inline const char* fastNumber(const char* p, const char* end, std::int32_t& out) {
+    const bool negative = p < end && *p == '-';
+    if (negative) ++p;
+    const char* digits = p;
+    std::uint64_t v = 0;
+    p = detail::readDigits(p, end, v);
+    if (p == digits || p - digits > 10 || (p < end && !Lexer::isDelimiter(*p)) || (digits[0] == '0' && p - digits > 1))
+        return nullptr;
+    const std::int64_t s = negative ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v);
+    if (s < std::numeric_limits<std::int32_t>::min() || s > std::numeric_limits<std::int32_t>::max()) return nullptr;
+    out = static_cast<std::int32_t>(s);
+    return p;
+}
+
+// Element types whose every component has a fast path.
+template <class T>
+constexpr bool kHasFastPath = std::is_same_v<T, std::int32_t> || std::is_same_v<T, float> ||
+                              std::is_same_v<T, double> || kComponents<T> > 0 || std::is_same_v<T, nodes::SFColor> ||
+                              std::is_same_v<T, nodes::SFColorRGBA> || std::is_same_v<T, nodes::Rotation>;
+
+// One whole element, with the separators before each component (comments are left to the
+// lexer: '#' fails the number).
+template <class T>
+const char* fastElement(const char* p, const char* end, T& out) {
+    if constexpr (kComponents<T> > 0) {
+        for (int i = 0; i < kComponents<T> && p != nullptr; ++i) p = fastElement(p, end, out[i]);
+        return p;
+    } else if constexpr (std::is_same_v<T, nodes::SFColor>) {
+        return fastElement(p, end, out.rgb);
+    } else if constexpr (std::is_same_v<T, nodes::SFColorRGBA>) {
+        return fastElement(p, end, out.rgba);
+    } else if constexpr (std::is_same_v<T, nodes::Rotation>) {
+        p = fastElement(p, end, out.axis);
+        return p != nullptr ? fastElement(p, end, out.angle) : nullptr;
+    } else {
+        while (p < end && character::is(*p, character::kSpace)) ++p;
+        return fastNumber(p, end, out);
+    }
+}
+
 }  // namespace
 
 void ValueParser::expected(std::string_view what) {
@@ -44,10 +95,7 @@ void ValueParser::expected(std::string_view what) {
 template <class T>
 bool ValueParser::readReal(T& out) {
     lexer_.skipSpace();
-    const char* p = lexer_.position();
-    const char* end = lexer_.end();
-    if (p < end && *p == '+') ++p;
-    if (const char* next = parseShortDecimal(p, end, out); next != nullptr) {
+    if (const char* next = fastNumber(lexer_.position(), lexer_.end(), out); next != nullptr) {
         lexer_.setPosition(next);
         return true;
     }
@@ -176,23 +224,9 @@ bool ValueParser::readInt32(std::int32_t& out) {
     lexer_.skipSpace();
     const char* start = lexer_.position();
     const char* end = lexer_.end();
-    // Fast path: plain decimal digits.
-    {
-        const char* p = start;
-        const bool negative = p < end && *p == '-';
-        if (negative) ++p;
-        const char* digits = p;
-        std::uint64_t v = 0;
-        p = detail::readDigits(p, end, v);
-        if (p > digits && p - digits <= 10 && (p == end || Lexer::isDelimiter(*p)) &&
-            (digits[0] != '0' || p - digits == 1)) {
-            const std::int64_t s = negative ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v);
-            if (s >= std::numeric_limits<std::int32_t>::min() && s <= std::numeric_limits<std::int32_t>::max()) {
-                out = static_cast<std::int32_t>(s);
-                lexer_.setPosition(p);
-                return true;
-            }
-        }
+    if (const char* next = fastNumber(start, end, out); next != nullptr) {
+        lexer_.setPosition(next);
+        return true;
     }
     const IntegerToken t = readInteger(start, end);
     if (!t.ok) {
@@ -365,20 +399,26 @@ bool ValueParser::readMulti(std::vector<T>& out) {
     }
     const char* first = lexer_.position();
     for (;;) {
-        const char c = lexer_.peek();
-        if (c == ']') {
-            lexer_.consume(']');
-            return true;
-        }
-        if (c == '\0' || c == '}' || c == '[' || c == '{') {
-            expected("']'");
-            if (c == '[' || c == '{') skipRestOfMulti();
-            return false;
-        }
         T value{};
-        if (!readValue(value)) {
-            skipRestOfMulti();
-            return false;
+        const char* next = nullptr;
+        if constexpr (kHasFastPath<T>) next = fastElement(lexer_.position(), lexer_.end(), value);
+        if (next != nullptr) {
+            lexer_.setPosition(next);
+        } else {
+            const char c = lexer_.peek();
+            if (c == ']') {
+                lexer_.consume(']');
+                return true;
+            }
+            if (c == '\0' || c == '}' || c == '[' || c == '{') {
+                expected("']'");
+                if (c == '[' || c == '{') skipRestOfMulti();
+                return false;
+            }
+            if (!readValue(value)) {
+                skipRestOfMulti();
+                return false;
+            }
         }
         out.push_back(std::move(value));
         lexer_.releaseConsumed();
