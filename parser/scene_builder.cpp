@@ -174,9 +174,9 @@ const FieldSpec* SceneBuilder::beginField(std::string_view name, core::SourceLoc
 void SceneBuilder::setFieldValue(FieldValue value) {
     Frame& frame = frames_.back();
     if (frame.kind == FrameKind::ProtoInterface) {
-        BUMPVIEW_ASSERT(frame.declaring && value.index() == static_cast<std::size_t>(frame.pending.type),
+        BUMPVIEW_ASSERT(frame.pending != nullptr && value.index() == static_cast<std::size_t>(frame.pending->type),
                         "parser::SceneBuilder::setFieldValue(): value does not match the interface field");
-        frame.pending.defaultValue = std::move(value);
+        frame.pending->defaultValue = std::move(value);
         return;
     }
     BUMPVIEW_ASSERT(frame.kind == FrameKind::Node && frame.field != nullptr &&
@@ -216,16 +216,16 @@ void SceneBuilder::endField() {
         frame.field = nullptr;
         return;
     }
-    BUMPVIEW_ASSERT(frame.kind == FrameKind::ProtoInterface && frame.declaring,
+    BUMPVIEW_ASSERT(frame.kind == FrameKind::ProtoInterface && frame.pending != nullptr,
                     "parser::SceneBuilder::endField(): no open field");
-    frame.declaring = false;
+    const std::unique_ptr<FieldSpec> spec = std::move(frame.pending);
     NodeType& type = *frame.proto->type;
-    if (type.findField(frame.pending.name) != nullptr) {
-        context_.sink.error(frame.fieldLoc, "field " + quote(frame.pending.name) + " is declared twice in PROTO " +
+    if (type.findField(spec->name) != nullptr) {
+        context_.sink.error(frame.fieldLoc, "field " + quote(spec->name) + " is declared twice in PROTO " +
                                                 quote(frame.proto->name));
         return;
     }
-    type.addField(std::move(frame.pending));
+    type.addField(std::move(*spec));
 }
 
 namespace {
@@ -293,8 +293,8 @@ void SceneBuilder::attach(Node& node, core::SourceLoc loc) {
             parent.proto->body.push_back(&node);
             return;
         case FrameKind::ProtoInterface: {
-            BUMPVIEW_ASSERT(parent.declaring, "parser::SceneBuilder: node outside an interface field");
-            FieldSpec& spec = parent.pending;
+            BUMPVIEW_ASSERT(parent.pending != nullptr, "parser::SceneBuilder: node outside an interface field");
+            FieldSpec& spec = *parent.pending;
             if (!checkFits(node, spec, parent.proto->name, loc)) return;
             if (spec.type == FieldType::SFNode) spec.defaultValue = nodes::SFNode{&node};
             else std::get<nodes::MFNode>(spec.defaultValue).push_back(&node);
@@ -328,12 +328,11 @@ void SceneBuilder::beginProto(std::string_view name, core::SourceLoc loc, bool e
 const FieldSpec* SceneBuilder::beginInterfaceField(nodes::AccessType access, FieldType type, std::string_view name,
                                                    core::SourceLoc loc) {
     Frame& frame = frames_.back();
-    BUMPVIEW_ASSERT(frame.kind == FrameKind::ProtoInterface && !frame.declaring,
+    BUMPVIEW_ASSERT(frame.kind == FrameKind::ProtoInterface && frame.pending == nullptr,
                     "parser::SceneBuilder::beginInterfaceField(): not in a PROTO interface");
-    frame.pending = FieldSpec{std::string{name}, type, access, nodes::defaultFieldValue(type), "", 0};
-    frame.declaring = true;
+    frame.pending = std::make_unique<FieldSpec>(FieldSpec{std::string{name}, type, access, nodes::defaultFieldValue(type), "", 0});
     frame.fieldLoc = loc;
-    return &frame.pending;
+    return frame.pending.get();
 }
 
 void SceneBuilder::beginProtoBody() {

@@ -79,8 +79,9 @@ private:
         nodes::ProtoDeclaration* proto = nullptr;
         /// Node: the unresolved EXTERNPROTO whose built-in type it is (its interface limits the fields).
         const nodes::ProtoDeclaration* boundExtern = nullptr;
-        bool declaring = false;  ///< ProtoInterface: `pending` is open.
-        nodes::FieldSpec pending;
+        /// ProtoInterface: the field being declared, while it is open. Not inline: every node
+        /// pushes a frame, and few frames declare a field.
+        std::unique_ptr<nodes::FieldSpec> pending;
         core::SourceLoc fieldLoc;
     };
     struct Scope {

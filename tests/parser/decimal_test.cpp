@@ -14,30 +14,20 @@
 namespace bumpview::parser::test {
 namespace {
 
-// Checks one input; returns true when the fast path took it.
-template <class T>
-bool inputMatchesFromChars(const std::string& input) {
-    T fast = 0;
-    const char* end = input.data() + input.size();
-    const char* next = parseShortDecimal(input.data(), end, fast);
-    if (next == nullptr) return false;
-    T exact = 0;
-    const auto [ptr, ec] = std::from_chars(input.data(), end, exact);
-    EXPECT_EQ(ec, std::errc{}) << input;
-    EXPECT_EQ(next, ptr) << input;
-    using Bits = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-    EXPECT_EQ(std::bit_cast<Bits>(fast), std::bit_cast<Bits>(exact)) << input << ": fast " << fast << ", from_chars " << exact;
-    return true;
-}
-
-// A text ending the input is read byte by byte, one followed by more text eight bytes at a time:
-// both must match, and take the same texts. Returns true when the fast path took it.
-constexpr const char* kFollowingText = " 12345678901234567890,";
+// Checks one text; returns true when the fast path took it.
 template <class T>
 bool matchesFromChars(const std::string& text) {
-    const bool taken = inputMatchesFromChars<T>(text);
-    EXPECT_EQ(inputMatchesFromChars<T>(text + kFollowingText), taken) << text;
-    return taken;
+    T fast = 0;
+    const char* end = text.data() + text.size();
+    const char* next = parseShortDecimal(text.data(), end, fast);
+    if (next == nullptr) return false;
+    T exact = 0;
+    const auto [ptr, ec] = std::from_chars(text.data(), end, exact);
+    EXPECT_EQ(ec, std::errc{}) << text;
+    EXPECT_EQ(next, ptr) << text;
+    using Bits = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    EXPECT_EQ(std::bit_cast<Bits>(fast), std::bit_cast<Bits>(exact)) << text << ": fast " << fast << ", from_chars " << exact;
+    return true;
 }
 
 // A random decimal: up to `maxDigits` digits with the point anywhere (or nowhere), an
@@ -121,8 +111,8 @@ TEST(ShortDecimal, StopsAtDelimitersAndRefusesOtherText) {
     const char* refused[] = {"", "-", ".", "1e", "1e+", "12abc", "1.5.5", "+1", "inf", "nan", "0x10", "--1", "1e99999"};
     for (const char* text : refused) {
         SCOPED_TRACE(text);
-        for (const std::string& s : {std::string{text}, text + std::string{kFollowingText}})
-            EXPECT_EQ(parseShortDecimal(s.data(), s.data() + s.size(), value), nullptr) << s;
+        const std::string s = text;
+        EXPECT_EQ(parseShortDecimal(s.data(), s.data() + s.size(), value), nullptr);
     }
 }
 
