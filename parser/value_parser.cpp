@@ -35,16 +35,14 @@ template <> constexpr int kComponents<glm::dvec4> = 4;
 
 // The fast paths of the element readers, straight on the text: each returns the end of what it
 // read, or nullptr when the general reader must decide (it then also reports any error).
-inline const char* fastNumber(const char* p, const char* end, float& out) {
-    if (p < end && *p == '+') ++p;
-    return parseShortDecimal(p, end, out);
-}
-inline const char* fastNumber(const char* p, const char* end, double& out) {
+template <class T>
+    requires std::is_floating_point_v<T>
+const char* fastNumber(const char* p, const char* end, T& out) {
     if (p < end && *p == '+') ++p;
     return parseShortDecimal(p, end, out);
 }
 // Plain decimal digits without a leading zero, in range.
-inline const char* fastNumber(const char* p, const char* end, std::int32_t& out) {
+const char* fastNumber(const char* p, const char* end, std::int32_t& out) {
     const bool negative = p < end && *p == '-';
     if (negative) ++p;
     const char* digits = p;

@@ -103,6 +103,23 @@ TEST(ValueParser, LargeArraysKeepEveryValue) {
     for (int i = 0; i < 10000; ++i) ASSERT_EQ(values[static_cast<std::size_t>(i)], i);
 }
 
+TEST(ValueParser, ArraysMixTheFastAndTheGeneralForms) {
+    // Elements the fast path reads straight from the text sit beside ones it hands to the general
+    // reader (a comment between components, hexadecimal, a leading zero, 20 significant digits).
+    EXPECT_EQ(valueOf<nodes::MFInt32>("[ 1 0x10, 007 # seven\n -2147483648 2 ]", FieldType::MFInt32),
+              (nodes::MFInt32{1, 16, 7, INT32_MIN, 2}));
+    EXPECT_EQ(valueOf<nodes::MFVec3f>("[ 1 2 # between\n 3, +4 5e1 6, 0.50000000000000000001 -0 .25 ]",
+                                      FieldType::MFVec3f),
+              (nodes::MFVec3f{{1, 2, 3}, {4, 50, 6}, {0.5f, 0, 0.25f}}));
+    EXPECT_EQ(valueOf<nodes::MFRotation>("[ 0 1 0 1.5, 1 0 0 # x\n -1 ]", FieldType::MFRotation),
+              (nodes::MFRotation{{{0, 1, 0}, 1.5f}, {{1, 0, 0}, -1.0f}}));
+    core::DiagnosticList sink;
+    FieldValue out;
+    EXPECT_FALSE(parseValue("[ 1 2 3, 4 5x 6 ]", FieldType::MFVec3f, out, sink));
+    ASSERT_EQ(sink.all().size(), 1u);
+    EXPECT_EQ(sink.all()[0].message, "expected a number for field 'f' (MFVec3f), found '5x'");
+}
+
 TEST(ValueParser, XmlStringForms) {
     EXPECT_EQ(valueOf<nodes::MFString>(R"("a.png" "b \"c\".png")", FieldType::MFString, ValueSyntax::Xml),
               (nodes::MFString{"a.png", "b \"c\".png"}));
