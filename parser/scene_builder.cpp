@@ -330,7 +330,8 @@ const FieldSpec* SceneBuilder::beginInterfaceField(nodes::AccessType access, Fie
     Frame& frame = frames_.back();
     BUMPVIEW_ASSERT(frame.kind == FrameKind::ProtoInterface && frame.pending == nullptr,
                     "parser::SceneBuilder::beginInterfaceField(): not in a PROTO interface");
-    frame.pending = std::make_unique<FieldSpec>(FieldSpec{std::string{name}, type, access, nodes::defaultFieldValue(type), "", 0});
+    frame.pending =
+        std::make_unique<FieldSpec>(FieldSpec{std::string{name}, type, access, nodes::defaultFieldValue(type), "", 0});
     frame.fieldLoc = loc;
     return frame.pending.get();
 }
