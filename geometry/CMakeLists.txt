@@ -12,6 +12,7 @@ add_library(bumpview_geometry
   tangents.cpp
   teapot.cpp
   textured_quads.cpp
+  triangle_order.cpp
   triangulate.cpp
 )
 add_library(bumpview::geometry ALIAS bumpview_geometry)

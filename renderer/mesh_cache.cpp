@@ -1,8 +1,10 @@
 #include "internal/mesh_cache.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/assert.h"
+#include "geometry/triangle_order.h"
 #include "internal/gl.h"
 
 namespace bumpview::renderer {
@@ -32,6 +34,17 @@ constexpr std::size_t kFirstBlockVertices = std::size_t{1} << 12;
 constexpr std::size_t kMaxBlockVertices = std::size_t{1} << 16;
 constexpr std::size_t kFirstBlockIndices = std::size_t{1} << 13;
 constexpr std::size_t kMaxBlockIndices = std::size_t{1} << 18;
+
+// Triangle order (spec/rendering.md "Triangle order"): a mesh of T triangles is drawn in
+// bands about kBandQuads quads of a square grid wide, round(sqrt(T / 2) / kBandQuads) of
+// them, when that is at least 2.
+constexpr double kBandQuads = 16.0;
+
+std::size_t bandCountFor(const geometry::MeshData& mesh) {
+    if (mesh.primitive != geometry::Primitive::Triangles) return 1;
+    return static_cast<std::size_t>(
+        std::max(1.0, std::round(std::sqrt(static_cast<double>(mesh.triangleCount()) / 2.0) / kBandQuads)));
+}
 
 bool matches(std::size_t attributeSize, const geometry::MeshData& mesh) {
     return attributeSize != 0 && attributeSize == mesh.positions.size();
@@ -161,7 +174,13 @@ GpuMesh& MeshCache::upload(const nodes::Node* geometry, const geometry::Requirem
         uploadRange(names.texCoords[set], base, mesh.texCoords[set], statistics.gpuBytes.texCoords, statistics);
         gpu->texCoordSets = static_cast<int>(set) + 1;
     }
-    uploadRange(names.indices, block.indicesUsed, mesh.indices, statistics.gpuBytes.indices, statistics);
+    if (const std::size_t bands = bandCountFor(mesh); bands >= 2)
+        uploadRange(names.indices, block.indicesUsed,
+                    geometry::bandedTriangleOrder(mesh.positions, mesh.indices,
+                                                  geometry::sweepAxis(mesh.positions, mesh.indices), bands),
+                    statistics.gpuBytes.indices, statistics);
+    else
+        uploadRange(names.indices, block.indicesUsed, mesh.indices, statistics.gpuBytes.indices, statistics);
     block.verticesUsed += mesh.positions.size();
     block.indicesUsed += mesh.indices.size();
     gpu->solid = mesh.solid;

@@ -11,6 +11,7 @@ bumpview_add_test(geometry_tests
     tangents_test.cpp
     teapot_test.cpp
     texture_generator_test.cpp
+    triangle_order_test.cpp
   LIBRARIES bumpview::geometry bumpview::scene)
 
 # Every corpus world through the real loader.
