@@ -25,14 +25,23 @@ NodeRegistry buildStandard() {
         BUMPVIEW_ASSERT(*parent == '\0' || parentType != nullptr, "nodes: parent type must be declared first");
         current = &registry.add(std::make_unique<NodeType>(name, parentType, interfaces, container, isAbstract));
     };
-#define BUMPVIEW_ABSTRACT(name, parent, interfaces) begin(#name, #parent, interfaces, "", true);
-#define BUMPVIEW_NODE(name, parent, interfaces, container) begin(#name, #parent, interfaces, container, false);
+    // Each type's fields are added by a lambda of its own. As one function of 647 fields this
+    // file took GCC 36 CPU-seconds at -O2 -g (variable tracking exceeded its size limit and
+    // started over), the longest compile of the project; as 190 small ones, 13-16.
+#define BUMPVIEW_ABSTRACT(name, parent, interfaces) \
+    begin(#name, #parent, interfaces, "", true);    \
+    [&] {
+#define BUMPVIEW_NODE(name, parent, interfaces, container) \
+    begin(#name, #parent, interfaces, container, false);   \
+    [&] {
 #define BUMPVIEW_FIELD(type, accessType, name, defaultValue, allowed)                                        \
     current->addField(FieldSpec{#name, FieldType::type, access::accessType,                                \
                                 FieldValue(std::in_place_index<static_cast<std::size_t>(FieldType::type)>, \
                                            type(defaultValue)),                                            \
                                 allowed, 0});
-#define BUMPVIEW_END() current = nullptr;
+#define BUMPVIEW_END() \
+    }();                   \
+    current = nullptr;
 #include "nodes/spec/all.def"
 #undef BUMPVIEW_ABSTRACT
 #undef BUMPVIEW_NODE
