@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
     // mesh (bench/RESULTS.md "Render"): back the heap with huge pages before anything fills it.
     bumpview::core::reserveHugePageHeap(std::size_t{1} << 30);
     CLI::App app{"bumpview: X3D/VRML viewer specialising in bump mapping"};
+    app.set_version_flag("--version", "bumpview " BUMPVIEW_VERSION);
     app.require_subcommand(1);
 #ifdef BUMPVIEW_WITH_BENCH
     bumpview::addBenchCommand(app);
