@@ -11,12 +11,13 @@ if(BUMPVIEW_BUILD_GL_TESTS AND BUMPVIEW_WITH_OSMESA)
   bumpview_add_test(renderer_gltests
     SOURCES
       flip_green_gltest.cpp
+      mesh_cache_gltest.cpp
       overlay_gltest.cpp
       render_gltest.cpp
       statistics_gltest.cpp
       teapot_gltest.cpp
       text_gltest.cpp
-    LIBRARIES renderer_gl_test_context
+    LIBRARIES renderer_gl_test_context bumpview_glad
     LABELS gl)
   target_compile_definitions(renderer_gltests PRIVATE
     BUMPVIEW_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
