@@ -1,6 +1,7 @@
 #include "parser/scene_builder.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "core/assert.h"
 #include "parser/writer.h"
@@ -378,10 +379,13 @@ void SceneBuilder::endExternProto(nodes::MFString urls, core::SourceLoc urlLoc) 
 
 void SceneBuilder::resolveExternProto(ProtoDeclaration& proto, core::SourceLoc urlLoc) {
     const std::string& here = context_.sources.file(fileId_).path();
+    // Network URLs are reported only when no built-in type stands in: Castle's worlds list a
+    // fallback URL for browsers that lack the node, and the built-in node is what they intend.
+    std::vector<const std::string*> networkUrls;
     for (const std::string& url : proto.urls) {
         if (url.empty()) continue;
         if (isNetworkUrl(url)) {
-            context_.sink.warning(urlLoc, "network URLs are not supported: " + quote(url));
+            networkUrls.push_back(&url);
             continue;
         }
         const std::size_t hash = url.find('#');
@@ -404,6 +408,8 @@ void SceneBuilder::resolveExternProto(ProtoDeclaration& proto, core::SourceLoc u
     // (KambiAppearance), a built-in node type of that name stands in (spec/extension.md 1.2).
     const NodeType* builtin = NodeRegistry::standard().find(proto.name);
     if (builtin == nullptr || builtin->isAbstract()) {
+        for (const std::string* url : networkUrls)
+            context_.sink.warning(urlLoc, "network URLs are not supported: " + quote(*url));
         context_.sink.warning(proto.loc, "EXTERNPROTO " + quote(proto.name) +
                                              " could not be resolved from any of its URLs; its instances stay empty");
         return;

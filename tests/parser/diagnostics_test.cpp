@@ -82,6 +82,11 @@ constexpr BadInput kClassic[] = {
      "<in>:2:1: warning: EXTERNPROTO 'KambiAppearance' could not be resolved from any of its URLs; using the "
      "built-in node 'KambiAppearance'\n"
      "<in>:3:65: warning: field 'heightMapScale' does not exist in EXTERNPROTO 'KambiAppearance'"},
+    {"EXTERNPROTO of a built-in type with a network fallback URL",
+     "#VRML V2.0 utf8\nEXTERNPROTO KambiAppearance [ exposedField SFNode normalMap ]\n"
+     "[ \"urn:x:KambiAppearance\" \"http://example.com/fallback_prototypes.wrl#KambiAppearance\" ]",
+     "<in>:2:1: warning: EXTERNPROTO 'KambiAppearance' could not be resolved from any of its URLs; using the "
+     "built-in node 'KambiAppearance'"},
     {"unresolved EXTERNPROTO whose interface the built-in type lacks",
      "#VRML V2.0 utf8\nEXTERNPROTO Sphere [ exposedField SFVec3f radius field SFBool round ] [ \"urn:x:Sphere\" ]\n"
      "Sphere { radius 1 2 3 }",
