@@ -11,6 +11,7 @@
 #include "apps/commands.h"
 #include "core/diagnostics.h"
 #include "parser/load.h"
+#include "parser/writer.h"
 
 namespace bumpview {
 
@@ -43,6 +44,16 @@ std::string describeNode(const Node& node) {
     return node.defName().empty() ? node.type().name() : node.type().name() + " '" + node.defName() + "'";
 }
 
+// A texture with its first URL, so that authors see which image a normal map comes from.
+std::string describeTexture(const Node& node) {
+    const auto* urls = node.find<nodes::MFString>("url");
+    if (urls == nullptr || urls->empty()) return describeNode(node);
+    return describeNode(node) + " \"" + urls->front() + "\"";
+}
+
+// A float as its shortest decimal form (0.01, not the double 0.009999999776482582).
+nlohmann::json floatValue(float value) { return std::stod(parser::formatFloat(value)); }
+
 nlohmann::json bumpUses(const std::vector<const Node*>& nodesInScene) {
     nlohmann::json uses = nlohmann::json::array();
     const auto add = [&](const Node& node, const char* field, nlohmann::json value) {
@@ -52,7 +63,7 @@ nlohmann::json bumpUses(const std::vector<const Node*>& nodesInScene) {
         const std::string& type = node->type().name();
         const auto nodeName = [&](const char* field) -> nlohmann::json {
             const auto* v = node->find<nodes::SFNode>(field);
-            return v != nullptr && *v != nullptr ? nlohmann::json(describeNode(**v)) : nlohmann::json(nullptr);
+            return v != nullptr && *v != nullptr ? nlohmann::json(describeTexture(**v)) : nlohmann::json(nullptr);
         };
         const auto isSet = [&](const char* field) {
             const int i = node->type().fieldIndex(field);
@@ -61,10 +72,10 @@ nlohmann::json bumpUses(const std::vector<const Node*>& nodesInScene) {
         if (type == "Appearance" || type == "KambiAppearance") {
             if (isSet("normalMap")) add(*node, "normalMap", nodeName("normalMap"));
             if (isSet("heightMap")) add(*node, "heightMap", nodeName("heightMap"));
-            if (isSet("heightMapScale")) add(*node, "heightMapScale", node->get<float>("heightMapScale"));
+            if (isSet("heightMapScale")) add(*node, "heightMapScale", floatValue(node->get<float>("heightMapScale")));
         } else if (node->type().findField("normalTexture") != nullptr) {
             if (isSet("normalTexture")) add(*node, "normalTexture", nodeName("normalTexture"));
-            if (isSet("normalScale")) add(*node, "normalScale", node->get<float>("normalScale"));
+            if (isSet("normalScale")) add(*node, "normalScale", floatValue(node->get<float>("normalScale")));
         } else if (type == "MultiTexture") {
             if (const auto* modes = node->find<nodes::MFString>("mode")) add(*node, "mode", *modes);
         }
@@ -89,7 +100,7 @@ nlohmann::json summarize(const nodes::Scene& scene) {
     nlohmann::json routes = nlohmann::json::array();
     for (const nodes::Route& r : scene.routes())
         routes.push_back(r.fromNode->defName() + "." + r.fromField + " TO " + r.toNode->defName() + "." + r.toField);
-    static constexpr const char* kEncodings[] = {"VRML 2.0", "X3D classic", "X3D XML"};
+    static constexpr const char* kEncodings[] = {"VRML", "X3D classic", "X3D XML"};
     return {{"file", scene.url()},
             {"encoding", kEncodings[static_cast<int>(scene.header().encoding)]},
             {"version", scene.header().version},
@@ -102,6 +113,17 @@ nlohmann::json summarize(const nodes::Scene& scene) {
             {"bumpMapping", bumpUses(all)}};
 }
 
+// The heading, then each entry on its own indented line, or "(none)".
+template <typename Print>
+void printList(const char* heading, const nlohmann::json& entries, Print print) {
+    std::cout << heading << ":" << (entries.empty() ? " (none)\n" : "\n");
+    for (const auto& entry : entries) {
+        std::cout << "  ";
+        print(entry);
+        std::cout << "\n";
+    }
+}
+
 void printText(const nlohmann::json& info) {
     std::cout << "file: " << info["file"].get<std::string>() << "\n";
     std::cout << "encoding: " << info["encoding"].get<std::string>() << " " << info["version"].get<std::string>();
@@ -110,16 +132,17 @@ void printText(const nlohmann::json& info) {
     for (const auto& [type, count] : info["nodeCounts"].items()) std::cout << "  " << type << ": " << count << "\n";
     std::cout << "DEF names:";
     for (const auto& name : info["defNames"]) std::cout << " " << name.get<std::string>();
-    std::cout << "\nprototypes:\n";
-    for (const auto& p : info["prototypes"])
-        std::cout << "  " << (p["external"].get<bool>() ? "EXTERNPROTO " : "PROTO ") << p["name"].get<std::string>()
-                  << " (" << p["fields"] << " fields)\n";
-    std::cout << "routes:\n";
-    for (const auto& r : info["routes"]) std::cout << "  " << r.get<std::string>() << "\n";
-    std::cout << "bump mapping:\n";
-    for (const auto& use : info["bumpMapping"])
-        std::cout << "  " << use["node"].get<std::string>() << "." << use["field"].get<std::string>() << " = "
-                  << use["value"].dump() << "\n";
+    std::cout << (info["defNames"].empty() ? " (none)\n" : "\n");
+    printList("prototypes", info["prototypes"], [](const nlohmann::json& p) {
+        std::cout << (p["external"].get<bool>() ? "EXTERNPROTO " : "PROTO ") << p["name"].get<std::string>() << " ("
+                  << p["fields"] << " fields)";
+    });
+    printList("routes", info["routes"], [](const nlohmann::json& r) { std::cout << r.get<std::string>(); });
+    printList("bump mapping", info["bumpMapping"], [](const nlohmann::json& use) {
+        const nlohmann::json& value = use["value"];
+        std::cout << use["node"].get<std::string>() << "." << use["field"].get<std::string>() << " = "
+                  << (value.is_string() ? value.get<std::string>() : value.dump());
+    });
 }
 
 }  // namespace

@@ -1,3 +1,13 @@
 # Tests of apps: the command line itself (each command's work is tested in its library's tests).
 add_test(NAME bumpview_version COMMAND bumpview --version)
 set_tests_properties(bumpview_version PROPERTIES PASS_REGULAR_EXPRESSION "^bumpview ${PROJECT_VERSION}\n$")
+# `info` on a world with a normal map: the encoding line, empty sections, the normal map's image.
+add_test(NAME bumpview_info COMMAND bumpview info ${PROJECT_SOURCE_DIR}/tests/data/conform/stones.x3dv)
+set_tests_properties(bumpview_info PROPERTIES PASS_REGULAR_EXPRESSION
+  "\nencoding: X3D classic 3\\.3, profile Interchange\n.*\nroutes: \\(none\\)\nbump mapping:\n  Appearance\\.normalMap = ImageTexture \"\\.\\./\\.\\./\\.\\./worlds/textures/stones_normal_height\\.png\"\n$")
+# A VRML 2.0 world of the corpus: its version once, the KambiAppearance fields, floats in their
+# shortest form (heightMapScale 0.01, not 0.009999999776482582).
+add_test(NAME bumpview_info_vrml COMMAND bumpview info
+         ${BUMPVIEW_CORPUS_DIR}/cge-demo-models-pre-x3d4/bump_mapping/bump_mapping_on_primitives.wrl)
+set_tests_properties(bumpview_info_vrml PROPERTIES PASS_REGULAR_EXPRESSION
+  "\nencoding: VRML 2\\.0\n.*\n  KambiAppearance 'App'\\.heightMapScale = 0\\.01\n$")
