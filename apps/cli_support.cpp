@@ -2,12 +2,16 @@
 
 #include <charconv>
 #include <iostream>
+#include <optional>
+#include <string_view>
+#include <vector>
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "core/diagnostics.h"
+#include "renderer/technique.h"
 
 namespace bumpview {
 namespace {
@@ -26,6 +30,24 @@ void parseSizeOption(const std::string& text, int& width, int& height) {
     if (x == std::string::npos || !parseSide(begin, begin + x, width) ||
         !parseSide(begin + x + 1, begin + text.size(), height))
         throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + text + "'");
+}
+
+renderer::BumpMethod parseMethodOption(const std::string& name, bool commandTakesAuto) {
+    if (const std::optional<renderer::BumpMethod> method = renderer::bumpMethodFromName(name)) {
+        if (!renderer::isImplemented(*method))
+            throw CLI::ValidationError("--method", "method '" + name + "' is not implemented yet");
+        return *method;
+    }
+    std::vector<std::string_view> names;
+    for (const renderer::BumpMethod method : renderer::allBumpMethods())
+        if (renderer::isImplemented(method)) names.push_back(renderer::bumpMethodName(method));
+    if (commandTakesAuto) names.push_back("auto");
+    std::string message = "unknown method '" + name + "'";
+    if (const std::string closest = core::closestMatch(name, names); !closest.empty())
+        message += "; did you mean '" + closest + "'?";
+    message += " (methods:";
+    for (const std::string_view known : names) message += " " + std::string{known};
+    throw CLI::ValidationError("--method", message + ")");
 }
 
 void flushDiagnostics(core::DiagnosticList& list, const core::SourceManager& sources) {

@@ -3,11 +3,17 @@
 #include <string>
 
 #include "core/fwd.h"
+#include "renderer/shader_key.h"
 
 namespace bumpview {
 /// Parses the --size option's "WIDTHxHEIGHT" (decimal digits only, each side 1..16384);
 /// throws CLI::ValidationError otherwise.
 void parseSizeOption(const std::string& text, int& width, int& height);
+
+/// The technique named by a --method option (spec/techniques.md). Throws CLI::ValidationError
+/// for an unknown name (with the closest name and the list; `auto` is listed where the
+/// command takes it, but handled by the caller) or a technique not implemented.
+renderer::BumpMethod parseMethodOption(const std::string& name, bool commandTakesAuto);
 
 /// Prints each diagnostic as `file:line:column: severity: message` on stderr and clears the list.
 void flushDiagnostics(core::DiagnosticList& list, const core::SourceManager& sources);

@@ -50,11 +50,7 @@ void addConformCommand(CLI::App& app) {
         conform::RunOptions run;
         if (!options->size.empty()) parseSizeOption(options->size, run.width, run.height);
         for (const std::string& name : options->methods) {
-            const auto method = renderer::bumpMethodFromName(name);
-            if (!method) throw CLI::ValidationError("--method", "unknown method '" + name + "'");
-            if (!renderer::isImplemented(*method))
-                throw CLI::ValidationError("--method", "method '" + name + "' is not implemented yet");
-            run.methods.push_back(*method);
+            run.methods.push_back(parseMethodOption(name, false));
         }
 
         core::SourceManager sources;

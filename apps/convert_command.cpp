@@ -1,7 +1,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -50,10 +49,7 @@ void addConvertCommand(CLI::App& app) {
                       << "'; expected .wrl, .x3dv or .x3d, optionally followed by .gz\n";
             throw CLI::RuntimeError(2);
         }
-        const std::optional<renderer::BumpMethod> method = renderer::bumpMethodFromName(options->method);
-        if (!method) throw CLI::ValidationError("--method", "unknown method '" + options->method + "'");
-        if (!renderer::isImplemented(*method))
-            throw CLI::ValidationError("--method", "method '" + options->method + "' is not implemented yet");
+        const renderer::BumpMethod method = parseMethodOption(options->method, false);
         if (options->bake && encoding == nodes::Encoding::Vrml2) {
             std::cerr << "bumpview convert: --bake writes X3D nodes (IndexedTriangleSet, Tangent); '" << options->output
                       << "' asks for VRML 2.0, use .x3dv or .x3d\n";
@@ -66,7 +62,7 @@ void addConvertCommand(CLI::App& app) {
         const auto scene = parser::loadFile(options->input, sources, diagnostics, load);
         if (options->bake && !diagnostics.hasErrors()) {
             renderer::BakeOptions bake;
-            bake.method = *method;
+            bake.method = method;
             renderer::bakeGeometryInto(*scene, bake, diagnostics);
         }
         for (const core::Diagnostic& d : diagnostics.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';

@@ -76,11 +76,8 @@ void addRenderCommand(CLI::App& app) {
         int width = 0, height = 0;
         parseSizeOption(options->size, width, height);
         const bool automatic = options->method == "auto";
-        std::optional<renderer::BumpMethod> method =
-            automatic ? renderer::BumpMethod::Normal : renderer::bumpMethodFromName(options->method);
-        if (!method) throw CLI::ValidationError("--method", "unknown method '" + options->method + "'");
-        if (!renderer::isImplemented(*method))
-            throw CLI::ValidationError("--method", "method '" + options->method + "' is not implemented yet");
+        const renderer::BumpMethod method =
+            automatic ? renderer::BumpMethod::Normal : parseMethodOption(options->method, true);
         const std::optional<renderer::EmbossVariant> embossVariant =
             renderer::embossVariantFromName(options->embossVariant);
         if (!embossVariant)
@@ -120,7 +117,7 @@ void addRenderCommand(CLI::App& app) {
         }
 
         renderer::RendererOptions rendererOptions;
-        rendererOptions.method = *method;
+        rendererOptions.method = method;
         rendererOptions.technique.embossVariant = *embossVariant;
         rendererOptions.flipGreen = options->flipGreen;
         // Auto: the renderer picks per shape and frame (spec/tradeoff.md "Auto").

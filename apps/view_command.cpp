@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,11 +72,8 @@ void addViewCommand(CLI::App& app) {
         int width = 0, height = 0;
         parseSizeOption(options->size, width, height);
         const bool automatic = options->method == "auto";
-        const std::optional<renderer::BumpMethod> requested =
-            automatic ? renderer::BumpMethod::Normal : renderer::bumpMethodFromName(options->method);
-        if (!requested) throw CLI::ValidationError("--method", "unknown method '" + options->method + "'");
-        if (!renderer::isImplemented(*requested))
-            throw CLI::ValidationError("--method", "method '" + options->method + "' is not implemented yet");
+        const renderer::BumpMethod requested =
+            automatic ? renderer::BumpMethod::Normal : parseMethodOption(options->method, true);
         std::vector<renderer::BumpMethod> methods;
         for (renderer::BumpMethod m : renderer::allBumpMethods())
             if (renderer::isImplemented(m)) methods.push_back(m);
@@ -109,7 +105,7 @@ void addViewCommand(CLI::App& app) {
         bool failed = false;
         {
             renderer::RendererOptions rendererOptions;
-            rendererOptions.method = *requested;
+            rendererOptions.method = requested;
             rendererOptions.flipGreen = options->flipGreen;
             // Auto: the renderer picks per shape and frame from the view (spec/tradeoff.md "Auto"); M leaves it.
             if (automatic) rendererOptions.autoMaxError = options->maxError;
@@ -133,7 +129,7 @@ void addViewCommand(CLI::App& app) {
             renderer::Navigator navigator(camera, orbit, size,
                                           walk ? renderer::Navigator::Mode::Walk : renderer::Navigator::Mode::Examine);
             glm::quat lightRotation(1.0f, 0.0f, 0.0f, 0.0f);
-            int methodIndex = static_cast<int>(std::find(methods.begin(), methods.end(), *requested) - methods.begin());
+            int methodIndex = static_cast<int>(std::find(methods.begin(), methods.end(), requested) - methods.begin());
             bool leftDown = false, rightDown = false;
             double lastX = 0.0, lastY = 0.0;
             int screenshotCount = 0;

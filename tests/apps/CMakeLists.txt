@@ -11,3 +11,7 @@ add_test(NAME bumpview_info_vrml COMMAND bumpview info
          ${BUMPVIEW_CORPUS_DIR}/cge-demo-models-pre-x3d4/bump_mapping/bump_mapping_on_primitives.wrl)
 set_tests_properties(bumpview_info_vrml PROPERTIES PASS_REGULAR_EXPRESSION
   "\nencoding: VRML 2\\.0\n.*\n  KambiAppearance 'App'\\.heightMapScale = 0\\.01\n$")
+# A mistyped --method names the closest technique and lists them all.
+add_test(NAME bumpview_unknown_method COMMAND bumpview render ${PROJECT_SOURCE_DIR}/worlds/demo.x3dv --method stepp -o unused.png)
+set_tests_properties(bumpview_unknown_method PROPERTIES PASS_REGULAR_EXPRESSION
+  "^--method: unknown method 'stepp'; did you mean 'steep'\\? \\(methods: none emboss .* castle-steep auto\\)\n")
