@@ -1,27 +1,55 @@
-#include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "apps/cli_support.h"
 #include "apps/commands.h"
 #include "core/diagnostics.h"
 #include "parser/load.h"
+#include "platform/osmesa_context.h"
+#include "renderer/renderer.h"
+#include "scene/world_view.h"
 
 namespace bumpview {
 
 void addCheckCommand(CLI::App& app) {
-    auto files = std::make_shared<std::vector<std::string>>();
-    CLI::App* command = app.add_subcommand("check", "Load worlds and print their diagnostics (exit 1 on errors)");
-    command->add_option("FILE", *files, "VRML 2.0 / X3D classic / X3D XML files, possibly gzipped")->required();
-    command->callback([files] {
+    struct Options {
+        std::vector<std::string> files;
+        std::string method = "normal";
+        bool parseOnly = false;
+    };
+    auto options = std::make_shared<Options>();
+    CLI::App* command = app.add_subcommand(
+        "check", "Load worlds and print every diagnostic that rendering them would give (exit 1 on errors)");
+    command->add_option("FILE", options->files, "VRML 2.0 / X3D classic / X3D XML files, possibly gzipped")->required();
+    command->add_option("--method", options->method,
+                        "technique whose needs are checked (tangents, normal and height maps)")
+        ->capture_default_str();
+    command->add_flag("--parse-only", options->parseOnly, "only read the files: no scene, geometry or textures");
+    command->callback([options] {
+        const renderer::BumpMethod method = parseMethodOption(options->method, false);
+        // One headless context for every file, made when the first file is prepared.
+        std::unique_ptr<platform::OsMesaContext> context;
         bool errors = false;
-        for (const std::string& file : *files) {
+        for (const std::string& file : options->files) {
             core::SourceManager sources;
             core::DiagnosticList diagnostics;
-            parser::loadFile(file, sources, diagnostics);
-            for (const core::Diagnostic& d : diagnostics.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
+            const std::unique_ptr<nodes::Scene> scene = parser::loadFile(file, sources, diagnostics);
+            if (!options->parseOnly && diagnostics.errorCount() == 0) {
+                // What `bumpview render` would report: the scene stage, every geometry, every
+                // texture and program the world needs (spec/conformance.md is the picture's check).
+                const scene::WorldView world = scene::buildWorldView(*scene, diagnostics);
+                renderer::GlInfo info;
+                if (!context) context = headlessContext("check", 1, 1, info);
+                renderer::RendererOptions rendererOptions;
+                rendererOptions.method = method;
+                renderer::Renderer renderer(diagnostics, rendererOptions);
+                renderer.setWorld(world, sources);
+            }
             errors = errors || diagnostics.hasErrors();
+            flushDiagnostics(diagnostics, sources);
         }
         if (errors) throw CLI::RuntimeError(1);
     });

@@ -50,6 +50,19 @@ renderer::BumpMethod parseMethodOption(const std::string& name, bool commandTake
     throw CLI::ValidationError("--method", message + ")");
 }
 
+std::unique_ptr<platform::OsMesaContext> headlessContext(const char* command, int width, int height,
+                                                         renderer::GlInfo& info) {
+    std::string error;
+    std::unique_ptr<platform::OsMesaContext> context = platform::OsMesaContext::create(width, height, error);
+    bool ready = context && context->makeCurrent();
+    if (context && !ready) error = "cannot make the OSMesa context current";
+    if (ready) ready = renderer::loadGl(&platform::OsMesaContext::procAddress, info, error);
+    if (ready) return context;
+    std::cerr << "bumpview " << command << ": error: " << (error.empty() ? "cannot create the OSMesa context" : error)
+              << '\n';
+    throw CLI::RuntimeError(1);
+}
+
 void flushDiagnostics(core::DiagnosticList& list, const core::SourceManager& sources) {
     for (const core::Diagnostic& d : list.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
     list.clear();

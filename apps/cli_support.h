@@ -1,8 +1,11 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "core/fwd.h"
+#include "platform/osmesa_context.h"
+#include "renderer/gl_loader.h"
 #include "renderer/shader_key.h"
 
 namespace bumpview {
@@ -14,6 +17,12 @@ void parseSizeOption(const std::string& text, int& width, int& height);
 /// for an unknown name (with the closest name and the list; `auto` is listed where the
 /// command takes it, but handled by the caller) or a technique not implemented.
 renderer::BumpMethod parseMethodOption(const std::string& name, bool commandTakesAuto);
+
+/// A current headless (OSMesa) context of `width` x `height` with OpenGL loaded (`info`
+/// describes it). Prints "bumpview COMMAND: error: reason" and throws CLI::RuntimeError(1)
+/// when there is none.
+std::unique_ptr<platform::OsMesaContext> headlessContext(const char* command, int width, int height,
+                                                         renderer::GlInfo& info);
 
 /// Prints each diagnostic as `file:line:column: severity: message` on stderr and clears the list.
 void flushDiagnostics(core::DiagnosticList& list, const core::SourceManager& sources);

@@ -103,18 +103,8 @@ void addRenderCommand(CLI::App& app) {
                                                               std::to_string(world.viewpoints.size()) + ")");
         }
 
-        std::string error;
-        auto context = platform::OsMesaContext::create(width, height, error);
-        if (!context || !context->makeCurrent()) {
-            std::cerr << "bumpview render: error: " << (error.empty() ? "cannot make the OSMesa context current" : error)
-                      << '\n';
-            throw CLI::RuntimeError(1);
-        }
         renderer::GlInfo info;
-        if (!renderer::loadGl(&platform::OsMesaContext::procAddress, info, error)) {
-            std::cerr << "bumpview render: error: " << error << '\n';
-            throw CLI::RuntimeError(1);
-        }
+        const std::unique_ptr<platform::OsMesaContext> context = headlessContext("render", width, height, info);
 
         renderer::RendererOptions rendererOptions;
         rendererOptions.method = method;

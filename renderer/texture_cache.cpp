@@ -95,6 +95,9 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
     Texels texels;
     bool loaded = false;
     const std::string& typeName = node.type().name();
+    // What a failure costs the picture (the first use of a node decides, failures are cached).
+    const std::string consequence =
+        role == TextureRole::NormalMap ? "the shape is drawn without its normal map" : "the shape is drawn untextured";
     if (node.type().isA("ImageTexture")) {
         const auto* urls = node.find<nodes::MFString>("url");
         std::filesystem::path base;
@@ -116,7 +119,7 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
         }
         if (!loaded) {
             if (urls == nullptr || urls->empty()) reasons = "; the url list is empty";
-            sink_->warning(node.loc(), "cannot load any url of '" + typeName + "', the shape is drawn untextured" +
+            sink_->warning(node.loc(), "cannot load any url of '" + typeName + "', " + consequence +
                                            reasons);
         }
     } else if (node.type().isA("PixelTexture")) {
@@ -129,7 +132,7 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
             texels = fromSFImage(*image);
             loaded = true;
         } else {
-            sink_->warning(node.loc(), "'PixelTexture' has an empty or inconsistent image, the shape is drawn untextured");
+            sink_->warning(node.loc(), "'PixelTexture' has an empty or inconsistent image, " + consequence);
         }
     } else if (node.type().isA("Text")) {
         // Failures were reported by the text cache, and such a Text has no quads to draw.
@@ -139,7 +142,7 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
             loaded = true;
         }
     } else {
-        sink_->warning(node.loc(), "texture node '" + typeName + "' is not supported, the shape is drawn untextured");
+        sink_->warning(node.loc(), "texture node '" + typeName + "' is not supported, " + consequence);
     }
     if (!loaded) return result;
 

@@ -15,3 +15,8 @@ set_tests_properties(bumpview_info_vrml PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME bumpview_unknown_method COMMAND bumpview render ${PROJECT_SOURCE_DIR}/worlds/demo.x3dv --method stepp -o unused.png)
 set_tests_properties(bumpview_unknown_method PROPERTIES PASS_REGULAR_EXPRESSION
   "^--method: unknown method 'stepp'; did you mean 'steep'\\? \\(methods: none emboss .* castle-steep auto\\)\n")
+# `check --parse-only` stops after reading: the out-of-range index that the geometry stage
+# reports (tests/hostile/cases.tsv, bad_indices) is not looked for.
+add_test(NAME bumpview_check_parse_only COMMAND bumpview check --parse-only
+         ${PROJECT_SOURCE_DIR}/tests/hostile/data/bad_indices.wrl)
+set_tests_properties(bumpview_check_parse_only PROPERTIES FAIL_REGULAR_EXPRESSION "warning|error")

@@ -268,16 +268,18 @@ void expectContains(const std::string& text, const std::string& expected, const 
 void expectWorld(const Case& c, const std::filesystem::path& path, const std::filesystem::path& temp) {
     const CheckResult check = runCheck(path, temp);
     EXPECT_EQ(check.exit, c.exit) << "bumpview check exit status; output:\n" << check.output;
-    expectContains(check.output, c.output, "bumpview check output");
     const PipelineResult pipeline = runPipeline(path.string());
     EXPECT_TRUE(pipeline.locationsValid) << pipeline.diagnostics;
-    if (c.output != "-") {
-        EXPECT_NE(pipeline.diagnostics.find(c.output), std::string::npos) << pipeline.diagnostics;
-    }
-    if (c.pipeline != "-") {
-        EXPECT_NE(pipeline.diagnostics.find(c.pipeline), std::string::npos) << pipeline.diagnostics;
-    } else if (c.output == "-") {
+    // `bumpview check` prints what rendering would report: the pipeline's messages and the
+    // texture and program problems that only the renderer finds.
+    if (c.output == "-" && c.pipeline == "-") {
+        EXPECT_EQ(check.output, "") << "bumpview check output";
         EXPECT_EQ(pipeline.diagnostics, "");
+    }
+    if (c.output != "-") expectContains(check.output, c.output, "bumpview check output");
+    if (c.pipeline != "-") {
+        expectContains(check.output, c.pipeline, "bumpview check output");
+        EXPECT_NE(pipeline.diagnostics.find(c.pipeline), std::string::npos) << pipeline.diagnostics;
     }
     if (c.shapes != "-") {
         EXPECT_EQ(std::to_string(pipeline.shapes), c.shapes) << "shapes drawn";
