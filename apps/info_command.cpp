@@ -10,8 +10,8 @@
 
 #include "apps/commands.h"
 #include "core/diagnostics.h"
+#include "core/shortest_decimal.h"
 #include "parser/load.h"
-#include "parser/writer.h"
 
 namespace bumpview {
 
@@ -52,7 +52,7 @@ std::string describeTexture(const Node& node) {
 }
 
 // A float as its shortest decimal form (0.01, not the double 0.009999999776482582).
-nlohmann::json floatValue(float value) { return std::stod(parser::formatFloat(value)); }
+nlohmann::json floatValue(float value) { return std::stod(core::shortestDecimal(value)); }
 
 nlohmann::json bumpUses(const std::vector<const Node*>& nodesInScene) {
     nlohmann::json uses = nlohmann::json::array();

@@ -2,6 +2,7 @@ add_library(bumpview_core
   assert.cpp
   diagnostics.cpp
   huge_pages.cpp
+  shortest_decimal.cpp
   source_file.cpp
 )
 add_library(bumpview::core ALIAS bumpview_core)

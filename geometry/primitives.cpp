@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/shortest_decimal.h"
 #include "geometry/build_context.h"
 #include "geometry/limits.h"
 
@@ -62,7 +63,7 @@ void addCap(Builder& b, std::uint32_t slices, float radius, float y, float up) {
 
 bool positiveField(const BuildContext& context, const char* field, float value) {
     if (value > 0.0f && std::isfinite(value)) return true;
-    context.warning("'" + std::string{field} + "' must be positive and finite, found " + std::to_string(value) +
+    context.warning("'" + std::string{field} + "' must be positive and finite, found " + core::shortestDecimal(value) +
                     "; nothing is drawn");
     return false;
 }

@@ -11,6 +11,7 @@
 #include <zlib.h>
 
 #include "core/assert.h"
+#include "core/shortest_decimal.h"
 
 namespace bumpview::parser {
 
@@ -22,13 +23,6 @@ using nodes::Node;
 using nodes::ProtoDeclaration;
 
 namespace {
-
-template <class T>
-std::string shortest(T value) {
-    std::array<char, 64> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
 
 struct FieldAlias {
     std::string_view node;
@@ -62,9 +56,9 @@ struct ElementWriter {
         out += isXml(encoding) ? (v ? "true" : "false") : (v ? "TRUE" : "FALSE");
     }
     void write(std::string& out, std::int32_t v) const { out += std::to_string(v); }
-    void write(std::string& out, float v) const { out += formatFloat(v); }
-    void write(std::string& out, double v) const { out += formatDouble(v); }
-    void write(std::string& out, const nodes::SFTime& v) const { out += formatDouble(v.seconds); }
+    void write(std::string& out, float v) const { out += core::shortestDecimal(v); }
+    void write(std::string& out, double v) const { out += core::shortestDecimal(v); }
+    void write(std::string& out, const nodes::SFTime& v) const { out += core::shortestDecimal(v.seconds); }
     void write(std::string& out, const std::string& v) const {
         if (isXml(encoding) && !inMulti) out += v;
         else appendQuoted(out, v);
@@ -317,7 +311,7 @@ struct ClassicWriter {
         out += "PROFILE " + (header.profile.empty() ? std::string{"Full"} : header.profile) + '\n';
         for (const auto& [name, level] : header.components) out += "COMPONENT " + name + ':' + std::to_string(level) + '\n';
         for (const nodes::SceneHeader::Unit& unit : header.units)
-            out += "UNIT " + unit.category + ' ' + unit.name + ' ' + formatDouble(unit.conversionFactor) + '\n';
+            out += "UNIT " + unit.category + ' ' + unit.name + ' ' + core::shortestDecimal(unit.conversionFactor) + '\n';
         for (const auto& [name, content] : header.meta) {
             out += "META ";
             appendQuoted(out, name);
@@ -358,8 +352,6 @@ struct ClassicWriter {
 
 }  // namespace
 
-std::string formatFloat(float value) { return shortest(value); }
-std::string formatDouble(double value) { return shortest(value); }
 
 std::string formatFieldValue(const FieldValue& value, nodes::Encoding encoding, int indent) {
     BUMPVIEW_ASSERT(!std::holds_alternative<nodes::SFNode>(value) && !std::holds_alternative<nodes::MFNode>(value),

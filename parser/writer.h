@@ -40,9 +40,6 @@ std::string gzipCompress(std::string_view bytes);
 /// Expects: the value is neither SFNode nor MFNode.
 std::string formatFieldValue(const nodes::FieldValue& value, nodes::Encoding encoding, int indent = 0);
 
-/// Shortest text that reads back as the same value (std::to_chars).
-std::string formatFloat(float value);
-std::string formatDouble(double value);
 
 /// The VRML 2.0 name of a field where it differs from X3D (Switch 'children'
 /// is 'choice', LOD 'children' is 'level', Collision 'enabled' is 'collide');

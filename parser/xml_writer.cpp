@@ -3,6 +3,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "core/shortest_decimal.h"
 #include "parser/writer.h"
 
 namespace bumpview::parser {
@@ -237,7 +238,7 @@ struct XmlWriter {
                 line(4, "<component" + attribute("name", name) + attribute("level", std::to_string(level)) + "/>");
             for (const nodes::SceneHeader::Unit& unit : header.units)
                 line(4, "<unit" + attribute("category", unit.category) + attribute("name", unit.name) +
-                            attribute("conversionFactor", formatDouble(unit.conversionFactor)) + "/>");
+                            attribute("conversionFactor", core::shortestDecimal(unit.conversionFactor)) + "/>");
             for (const auto& [name, content] : header.meta)
                 line(4, "<meta" + attribute("name", name) + attribute("content", content) + "/>");
             line(2, "</head>");

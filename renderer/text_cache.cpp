@@ -5,6 +5,7 @@
 
 #include "core/assert.h"
 #include "core/diagnostics.h"
+#include "core/shortest_decimal.h"
 #include "imaging/font.h"
 #include "nodes/node.h"
 #include "scene/appearance.h"
@@ -25,7 +26,7 @@ std::vector<float> checkedLengths(const nodes::Node& text, core::DiagnosticSink&
     std::vector<float> lengths = text.get<nodes::MFFloat>("length");
     for (std::size_t i = 0; i < lengths.size(); ++i) {
         if (std::isfinite(lengths[i]) && lengths[i] >= 0.0f) continue;
-        sink.warning(text.loc(), "'Text': 'length' values must be numbers >= 0, found " + scene::formatFloat(lengths[i]) +
+        sink.warning(text.loc(), "'Text': 'length' values must be numbers >= 0, found " + core::shortestDecimal(lengths[i]) +
                                      " for line " + std::to_string(i) + "; that line keeps its natural length");
         lengths[i] = 0.0f;
     }
@@ -60,7 +61,7 @@ const TextCache::Entry& TextCache::get(const nodes::Node& text, core::Diagnostic
 
     float maxExtent = text.get<nodes::SFFloat>("maxExtent");
     if (!std::isfinite(maxExtent) || maxExtent < 0.0f) {
-        sink.warning(text.loc(), "'Text': 'maxExtent' must be a number >= 0, found " + scene::formatFloat(maxExtent) +
+        sink.warning(text.loc(), "'Text': 'maxExtent' must be a number >= 0, found " + core::shortestDecimal(maxExtent) +
                                      "; using 0 (no limit)");
         maxExtent = 0.0f;
     }

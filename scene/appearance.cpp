@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "core/shortest_decimal.h"
 #include "nodes/node.h"
 
 namespace bumpview::scene {
@@ -23,14 +24,6 @@ void OnceReporter::error(const nodes::Node& node, std::string_view kind, std::st
 
 bool OnceReporter::first(const nodes::Node& node, std::string_view kind) {
     return reported_.emplace(&node, std::string{kind}).second;
-}
-
-std::string formatFloat(float value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value < 0 ? "-inf" : "inf";
-    std::array<char, 32> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
 }
 
 namespace {
@@ -271,7 +264,7 @@ void resolveBumpInto(BumpInputs& bump, const MaterialInputs& material, const Con
                 bump.normalScale = scale;
             } else {
                 reporter.warning(*oneSided, "normalScale",
-                                 "'normalScale' must be >= 0, found " + formatFloat(scale) + "; using the default 1");
+                                 "'normalScale' must be >= 0, found " + core::shortestDecimal(scale) + "; using the default 1");
             }
             resolveMapping(c, *oneSided, "normalTextureMapping", bump.texCoordSet, bump.transform);
         }
@@ -294,7 +287,7 @@ void resolveBumpInto(BumpInputs& bump, const MaterialInputs& material, const Con
             bump.heightScale = scale;
         } else {
             reporter.warning(*appearance, "heightMapScale",
-                             "'heightMapScale' must be > 0, found " + formatFloat(scale) + "; using the default 0.01");
+                             "'heightMapScale' must be > 0, found " + core::shortestDecimal(scale) + "; using the default 0.01");
         }
     }
 }

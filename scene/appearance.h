@@ -30,7 +30,4 @@ private:
 /// spec/extension.md §3-§4.
 void resolveAppearanceInto(ShapeInstance& shape, OnceReporter& reporter);
 
-/// The shortest text that reads back as `value` ("0.5", "-1e-07", "nan").
-std::string formatFloat(float value);
-
 }  // namespace bumpview::scene

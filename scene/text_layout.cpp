@@ -5,6 +5,7 @@
 
 #include "core/assert.h"
 #include "core/diagnostics.h"
+#include "core/shortest_decimal.h"
 #include "nodes/node.h"
 #include "scene/appearance.h"
 
@@ -53,10 +54,10 @@ TextStyle textStyle(const nodes::Node& text, core::DiagnosticSink& sink) {
 
     const float size = fontStyle->get<nodes::SFFloat>("size");
     if (std::isfinite(size) && size > 0.0f) style.size = size;
-    else warn("'size' must be a number > 0, found " + formatFloat(size) + "; using 1");
+    else warn("'size' must be a number > 0, found " + core::shortestDecimal(size) + "; using 1");
     const float spacing = fontStyle->get<nodes::SFFloat>("spacing");
     if (std::isfinite(spacing) && spacing >= 0.0f) style.spacing = spacing;
-    else warn("'spacing' must be a number >= 0, found " + formatFloat(spacing) + "; using 1");
+    else warn("'spacing' must be a number >= 0, found " + core::shortestDecimal(spacing) + "; using 1");
 
     const nodes::MFString& justify = fontStyle->get<nodes::MFString>("justify");
     style.major = justifyEntry(*fontStyle, justify, 0, sink);

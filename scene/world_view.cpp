@@ -11,6 +11,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/diagnostics.h"
+#include "core/shortest_decimal.h"
 #include "nodes/node.h"
 #include "nodes/scene.h"
 #include "scene/appearance.h"
@@ -268,7 +269,7 @@ private:
             if (fov > 0.0f && fov < 3.14159265f) {
                 v.fieldOfView = fov;
             } else {
-                reporter_.warning(node, "fieldOfView", "'fieldOfView' must be in (0, pi), found " + formatFloat(fov) +
+                reporter_.warning(node, "fieldOfView", "'fieldOfView' must be in (0, pi), found " + core::shortestDecimal(fov) +
                                                            "; using the default 0.785398");
             }
         }

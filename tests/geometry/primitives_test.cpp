@@ -160,7 +160,7 @@ TEST(Primitives, NonPositiveSizesWarnAtTheNodeAndDrawNothing) {
     EXPECT_EQ(m.vertexCount(), 0u);
     ASSERT_EQ(diagnostics.all().size(), 1u);
     EXPECT_EQ(testing::describe(diagnostics.all()[0]),
-              "1:10: warning: 'Sphere': 'radius' must be positive and finite, found -1.000000; nothing is drawn");
+              "1:10: warning: 'Sphere': 'radius' must be positive and finite, found -1; nothing is drawn");
 }
 
 TEST(Primitives, ComputeOnlyWhatIsRequired) {

@@ -156,7 +156,7 @@ TEST(Teapot, BadSizeOrManifoldWarnsAtTheNode) {
     ASSERT_EQ(diagnostics.all().size(), 2u);
     EXPECT_EQ(testing::describe(diagnostics.all()[0]),
               "1:" + std::to_string(flat.loc().offset) +
-                  ": warning: 'Teapot': 'size.y' must be positive and finite, found 0.000000; nothing is drawn");
+                  ": warning: 'Teapot': 'size.y' must be positive and finite, found 0; nothing is drawn");
     EXPECT_EQ(testing::describe(diagnostics.all()[1]),
               "1:" + std::to_string(closed.loc().offset) +
                   ": warning: 'Teapot': 'manifold' TRUE is not supported; the open patch surface is drawn");

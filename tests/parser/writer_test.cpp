@@ -336,17 +336,6 @@ TEST(XmlWriter, WritesProtoDeclareIsConnectAndProtoInstance) {
               "</X3D>\n");
 }
 
-TEST(Writer, FormatsFloatsInTheirShortestRoundTripForm) {
-    EXPECT_EQ(formatFloat(0.1f), "0.1");
-    EXPECT_EQ(formatFloat(1.0f), "1");
-    EXPECT_EQ(formatFloat(-0.0f), "-0");
-    EXPECT_EQ(formatFloat(3.4028235e38f), "3.4028235e+38");
-    EXPECT_EQ(formatFloat(1.17549435e-38f), "1.1754944e-38");
-    EXPECT_EQ(formatDouble(0.1), "0.1");
-    EXPECT_EQ(formatDouble(1e100), "1e+100");
-    for (float v : {0.785398f, 1.570796f, 0.01f, 123456.79f, 1e-7f}) EXPECT_EQ(std::stof(formatFloat(v)), v);
-}
-
 TEST(Writer, PicksTheEncodingFromTheFileName) {
     struct Case {
         const char* path;
