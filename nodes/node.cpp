@@ -1,16 +1,67 @@
 #include "nodes/node.h"
 
+#include <algorithm>
+#include <memory>
+#include <new>
+
 #include "nodes/scene.h"
 
 namespace bumpview::nodes {
 
 Node::Node(const NodeType& type, core::SourceLoc loc, std::pmr::memory_resource* memory)
-    : type_{&type}, loc_{loc}, stored_{memory} {}
+    : type_{&type}, loc_{loc}, memory_{memory} {}
+
+Node::~Node() {
+    std::destroy_n(stored_, storedCount_);
+    if (stored_ != nullptr) memory_->deallocate(stored_, storedCapacity_ * sizeof(StoredField), alignof(StoredField));
+    if (rare_ != nullptr) {
+        rare_->~Rare();
+        memory_->deallocate(rare_, sizeof(Rare), alignof(Rare));
+    }
+}
+
+Node::Rare& Node::rare() {
+    if (rare_ == nullptr) rare_ = ::new (memory_->allocate(sizeof(Rare), alignof(Rare))) Rare{};
+    return *rare_;
+}
+
+const std::string& Node::defName() const {
+    static const std::string none;
+    return rare_ != nullptr ? rare_->defName : none;
+}
+
+void Node::setDefName(std::string name) {
+    if (name.empty() && rare_ == nullptr) return;
+    rare().defName = std::move(name);
+}
+
+void Node::setProto(const ProtoDeclaration* proto) {
+    if (proto == nullptr && rare_ == nullptr) return;
+    rare().proto = proto;
+}
+
+const MFNode& Node::expansion() const {
+    static const MFNode none;
+    return rare_ != nullptr ? rare_->expansion : none;
+}
+
+void Node::reserveFields(std::size_t count) {
+    if (count > storedCapacity_) growStored(count);
+}
+
+void Node::growStored(std::size_t capacity) {
+    auto* grown = static_cast<StoredField*>(memory_->allocate(capacity * sizeof(StoredField), alignof(StoredField)));
+    std::uninitialized_move_n(stored_, storedCount_, grown);
+    std::destroy_n(stored_, storedCount_);
+    if (stored_ != nullptr) memory_->deallocate(stored_, storedCapacity_ * sizeof(StoredField), alignof(StoredField));
+    stored_ = grown;
+    storedCapacity_ = static_cast<std::uint32_t>(capacity);
+}
 
 const Node::StoredField* Node::stored(std::size_t index) const {
-    for (const StoredField& f : stored_) {
-        if (f.index == index) return &f;
-        if (f.index > index) break;
+    for (std::uint32_t i = 0; i < storedCount_; ++i) {
+        if (stored_[i].index == index) return &stored_[i];
+        if (stored_[i].index > index) break;
     }
     return nullptr;
 }
@@ -22,11 +73,22 @@ const FieldValue& Node::value(std::size_t index) const {
 }
 
 Node::StoredField& Node::storedField(std::size_t index) {
-    auto it = stored_.begin();
-    while (it != stored_.end() && it->index < index) ++it;
-    if (it == stored_.end() || it->index != index)
-        it = stored_.insert(it, StoredField{static_cast<std::uint16_t>(index), false, type_->fields()[index].defaultValue});
-    return *it;
+    std::uint32_t at = 0;
+    while (at < storedCount_ && stored_[at].index < index) ++at;
+    if (at < storedCount_ && stored_[at].index == index) return stored_[at];
+    // The copy first: what follows only moves, so a failed copy leaves the node as it was.
+    StoredField inserted{static_cast<std::uint16_t>(index), false, type_->fields()[index].defaultValue};
+    if (storedCount_ == storedCapacity_) growStored(storedCapacity_ == 0 ? 1 : std::size_t{storedCapacity_} * 2);
+    StoredField* const end = stored_ + storedCount_;
+    if (at == storedCount_) {
+        ::new (end) StoredField{std::move(inserted)};
+    } else {
+        ::new (end) StoredField{std::move(end[-1])};
+        std::move_backward(stored_ + at, end - 1, end);
+        stored_[at] = std::move(inserted);
+    }
+    ++storedCount_;
+    return stored_[at];
 }
 
 FieldValue& Node::value(std::size_t index) {
@@ -53,10 +115,12 @@ void Node::setValue(std::size_t index, FieldValue value) {
     f.set = true;
 }
 
+static_assert(sizeof(Node) <= 48, "the Rare part keeps what few nodes have out of line");
+
 const Node* Node::effective() const {
     const Node* n = this;
     // An expansion is acyclic by construction (the parser copies bodies), so this terminates.
-    while (n != nullptr && n->proto_ != nullptr) n = n->expansion_.empty() ? nullptr : n->expansion_.front();
+    while (n != nullptr && n->proto() != nullptr) n = n->rare_->expansion.empty() ? nullptr : n->rare_->expansion.front();
     return n;
 }
 

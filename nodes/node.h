@@ -16,17 +16,21 @@ namespace bumpview::nodes {
 struct ProtoDeclaration;
 
 /// A node instance: its type, its field values, and where it came from.
-/// Nodes hold data only; they are created and owned by a Scene.
+/// Nodes hold data only; they are created and owned by a Scene, and never copied or moved.
 class Node {
 public:
     /// `memory` holds the stored field values (a Scene passes its pool; it must outlive the node).
     Node(const NodeType& type, core::SourceLoc loc,
          std::pmr::memory_resource* memory = std::pmr::get_default_resource());
+    Node(const Node&) = delete;
+    Node& operator=(const Node&) = delete;
+    ~Node();
 
     const NodeType& type() const { return *type_; }
     core::SourceLoc loc() const { return loc_; }
-    const std::string& defName() const { return defName_; }
-    void setDefName(std::string name) { defName_ = std::move(name); }
+    /// The DEF name ("" when none).
+    const std::string& defName() const;
+    void setDefName(std::string name);
 
     /// The field's value: what the file gave, or the type's default. Expects: index < type().fields().size().
     const FieldValue& value(std::size_t index) const;
@@ -41,9 +45,9 @@ public:
     void setValue(std::size_t index, FieldValue value);
     /// Makes room for `count` stored fields, so a node whose fields arrive one by one allocates
     /// once (a parser passes what the last node of the same type stored).
-    void reserveFields(std::size_t count) { stored_.reserve(count); }
+    void reserveFields(std::size_t count);
     /// How many fields hold a value of their own (set, or written through value()).
-    std::size_t storedFieldCount() const { return stored_.size(); }
+    std::size_t storedFieldCount() const { return storedCount_; }
 
     /// Typed access by field name. Expects: the field exists with type T.
     template <class T>
@@ -73,20 +77,17 @@ public:
     }
 
     /// For a PROTO instance: its declaration (else nullptr).
-    const ProtoDeclaration* proto() const { return proto_; }
-    void setProto(const ProtoDeclaration* proto) { proto_ = proto; }
+    const ProtoDeclaration* proto() const { return rare_ != nullptr ? rare_->proto : nullptr; }
+    void setProto(const ProtoDeclaration* proto);
     /// For a PROTO instance, the expanded body (IS resolved); for an Inline, the
     /// root nodes of the loaded file. Empty otherwise.
-    const MFNode& expansion() const { return expansion_; }
-    MFNode& expansion() { return expansion_; }
+    const MFNode& expansion() const;
+    MFNode& expansion() { return rare().expansion; }
     /// The node that takes this one's place in the scene: for a PROTO instance, the
     /// effective node of its first body node (nullptr if the body is empty); else this.
     const Node* effective() const;
 
 private:
-    const NodeType* type_;
-    core::SourceLoc loc_;
-    std::string defName_;
     /// Only the fields that were given (or written through value()) are stored, sorted by
     /// index; the rest read the NodeType's default. Most nodes set a few of their many fields.
     struct StoredField {
@@ -97,9 +98,26 @@ private:
     const StoredField* stored(std::size_t index) const;
     /// The stored entry of the field, inserted with a copy of the default if there is none.
     StoredField& storedField(std::size_t index);
-    std::pmr::vector<StoredField> stored_;
-    const ProtoDeclaration* proto_ = nullptr;
-    MFNode expansion_;
+    /// Moves the stored fields into room for `capacity` of them.
+    void growStored(std::size_t capacity);
+    /// What few nodes have, out of line so that every other node is 48 bytes instead of 112: a
+    /// 100k-node world spent most of its load clearing fresh pages (bench/RESULTS.md).
+    struct Rare {
+        std::string defName;
+        const ProtoDeclaration* proto = nullptr;
+        MFNode expansion;
+    };
+    /// The node's Rare part, created on first use.
+    Rare& rare();
+
+    const NodeType* type_;
+    core::SourceLoc loc_;
+    /// Holds the stored fields and the Rare part.
+    std::pmr::memory_resource* memory_;
+    StoredField* stored_ = nullptr;
+    std::uint32_t storedCount_ = 0;
+    std::uint32_t storedCapacity_ = 0;
+    Rare* rare_ = nullptr;
 };
 
 }  // namespace bumpview::nodes
