@@ -1,6 +1,7 @@
 #include "nodes/scene.h"
 
 #include <algorithm>
+#include <memory>
 #include <new>
 
 #include "core/huge_pages.h"
@@ -34,14 +35,27 @@ Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
 
 void Scene::BlockDeleter::operator()(std::byte* p) const noexcept { core::freeHugePageBlock(p, bytes); }
 
-// Chunks are rounded up to whole huge pages: the pool's 3.7 MB chunks otherwise faulted their
-// last 1.7 MB in 4 KiB pages. The pool does not use the slack.
-void* Scene::HugePageMemory::do_allocate(std::size_t bytes, std::size_t alignment) {
-    return core::allocateHugePageBlock(core::hugePageRoundUp(bytes), alignment);
+Scene::FieldArena::~FieldArena() {
+    for (const Chunk& chunk : chunks_) core::freeHugePageBlock(chunk.bytes, chunk.size);
 }
 
-void Scene::HugePageMemory::do_deallocate(void* p, std::size_t bytes, std::size_t alignment) {
-    core::freeHugePageBlock(p, core::hugePageRoundUp(bytes), alignment);
+void* Scene::FieldArena::do_allocate(std::size_t bytes, std::size_t alignment) {
+    if (next_ == nullptr || std::align(alignment, bytes, next_, left_) == nullptr) {
+        constexpr std::size_t kFirstChunk = std::size_t{4} << 10;
+        constexpr std::size_t kLastChunk = std::size_t{32} << 20;
+        const std::size_t grown = chunks_.empty() ? kFirstChunk : std::min(chunks_.back().size * 2, kLastChunk);
+        const std::size_t size = core::hugePageRoundUp(std::max(grown, bytes + alignment));
+        chunks_.reserve(chunks_.size() + 1);  // so that recording the chunk cannot throw and leak it
+        auto* chunk = static_cast<std::byte*>(core::allocateHugePageBlock(size));
+        chunks_.push_back({chunk, size});
+        next_ = chunk;
+        left_ = size;
+        std::align(alignment, bytes, next_, left_);  // fits: the chunk has room for any padding
+    }
+    void* const p = next_;
+    next_ = static_cast<std::byte*>(next_) + bytes;
+    left_ -= bytes;
+    return p;
 }
 
 Node* Scene::findDef(std::string_view name) const {

@@ -135,16 +135,33 @@ private:
         std::size_t capacity = 0;
         std::size_t used = 0;
     };
-    /// Chunks for the pool below, advised to use huge pages.
-    class HugePageMemory : public std::pmr::memory_resource {
+    /// The nodes' stored fields and Rare parts, packed one after the other in chunks that double
+    /// from 4 KiB to 32 MiB, instead of one heap allocation per node. Chunks of 1 MiB and more are
+    /// whole huge pages, all of which the arena uses. Nothing is freed before the scene: a node's
+    /// fields are reserved once from what the last node of its type stored, so regrowth is rare.
+    /// A size-class pool touched 9.5 MB more of a 100k-node world (56-byte entries rounded to 64,
+    /// a partly used chunk per size); bench/RESULTS.md. Declared before the node blocks, so it
+    /// outlives the nodes.
+    class FieldArena : public std::pmr::memory_resource {
+    public:
+        FieldArena() = default;
+        FieldArena(const FieldArena&) = delete;
+        FieldArena& operator=(const FieldArena&) = delete;
+        ~FieldArena() override;
+
+    private:
         void* do_allocate(std::size_t bytes, std::size_t alignment) override;
-        void do_deallocate(void* p, std::size_t bytes, std::size_t alignment) override;
+        void do_deallocate(void*, std::size_t, std::size_t) override {}
         bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
+        struct Chunk {
+            std::byte* bytes = nullptr;
+            std::size_t size = 0;
+        };
+        std::vector<Chunk> chunks_;
+        void* next_ = nullptr;
+        std::size_t left_ = 0;
     };
-    HugePageMemory chunkMemory_;
-    /// The nodes' stored field values: chunks of up to 65536 blocks instead of one heap allocation
-    /// per node. Declared before the node blocks, so it outlives the nodes.
-    std::pmr::unsynchronized_pool_resource fieldMemory_{std::pmr::pool_options{65536, 4096}, &chunkMemory_};
+    FieldArena fieldMemory_;
     std::vector<NodeBlock> blocks_;
     std::size_t nodeCount_ = 0;
     SceneHeader header_;

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace bumpview::nodes {
 namespace {
 
@@ -102,6 +106,69 @@ TEST(Node, SetValueKeepsFieldsSortedWhateverTheOrder) {
     EXPECT_TRUE(material.isSet(index("shininess")));
     EXPECT_FALSE(material.isSet(index("ambientIntensity")));
     EXPECT_EQ(material.get<SFFloat>("ambientIntensity"), 0.2f);
+}
+
+TEST(Node, ValuesThatOwnMemorySurviveInsertsAndGrowth) {
+    Scene scene;
+    Node& anchor = scene.createNode(*NodeRegistry::standard().find("Anchor"), {});
+    const auto index = [&](std::string_view name) { return static_cast<std::size_t>(anchor.type().fieldIndex(name)); };
+    const std::string longText(100, 'd');  // beyond the short-string buffer, so moves hand over heap blocks
+    // Last field first: every later insert shifts the stored values, and the storage grows 1 -> 2 -> 4.
+    anchor.setValue(index("url"), MFString{"a.wrl", longText});
+    anchor.setValue(index("parameter"), MFString{longText + "p"});
+    anchor.setValue(index("description"), SFString{longText + "!"});
+    std::get<MFNode>(anchor.value(index("children"))).push_back(&anchor);
+    EXPECT_EQ(anchor.storedFieldCount(), 4u);
+    EXPECT_EQ(anchor.get<MFString>("url"), (MFString{"a.wrl", longText}));
+    EXPECT_EQ(anchor.get<MFString>("parameter"), MFString{longText + "p"});
+    EXPECT_EQ(anchor.get<SFString>("description"), longText + "!");
+    EXPECT_EQ(anchor.get<MFNode>("children"), MFNode{&anchor});
+    EXPECT_FALSE(anchor.isSet(index("children")));  // written through value(), not marked
+    EXPECT_TRUE(anchor.get<SFBool>("load"));
+}
+
+TEST(Node, DefNameProtoAndExpansionDefaultToNone) {
+    Scene scene;
+    const NodeType& group = *NodeRegistry::standard().find("Group");
+    Node& plain = scene.createNode(group, {});
+    plain.setDefName("");
+    plain.setProto(nullptr);
+    EXPECT_EQ(plain.defName(), "");
+    EXPECT_EQ(plain.proto(), nullptr);
+    EXPECT_TRUE(std::as_const(plain).expansion().empty());
+    EXPECT_EQ(plain.effective(), &plain);
+
+    Node& named = scene.createNode(group, {});
+    Node& inner = scene.createNode(group, {});
+    named.setDefName("Named");
+    named.expansion().push_back(&inner);
+    EXPECT_EQ(named.defName(), "Named");
+    EXPECT_EQ(named.proto(), nullptr);
+    EXPECT_EQ(named.effective(), &named);  // an expansion without a PROTO is an Inline's: not its effective node
+    ASSERT_EQ(named.expansion().size(), 1u);
+    EXPECT_EQ(named.expansion()[0], &inner);
+}
+
+TEST(Scene, FieldStorageLargerThanAChunkAndManyNodesKeepTheirValues) {
+    Scene scene;
+    const NodeType& material = *NodeRegistry::standard().find("Material");
+    const auto shininess = static_cast<std::size_t>(material.fieldIndex("shininess"));
+    Node& big = scene.createNode(material, {});
+    big.reserveFields(100000);  // 5.6 MB in one allocation: bigger than any chunk the arena has yet
+    big.setValue(shininess, SFFloat{0.5f});
+    std::vector<Node*> nodes;
+    for (int i = 0; i < 50000; ++i) {
+        Node& node = scene.createNode(material, {});
+        node.setValue(shininess, SFFloat{static_cast<float>(i)});
+        node.setDefName("N" + std::to_string(i));
+        nodes.push_back(&node);
+    }
+    EXPECT_EQ(scene.nodeCount(), 50001u);
+    EXPECT_EQ(big.get<SFFloat>("shininess"), 0.5f);
+    for (int i = 0; i < 50000; ++i) {
+        ASSERT_EQ(nodes[static_cast<std::size_t>(i)]->get<SFFloat>("shininess"), static_cast<float>(i));
+        ASSERT_EQ(nodes[static_cast<std::size_t>(i)]->defName(), "N" + std::to_string(i));
+    }
 }
 
 TEST(FieldTypes, NamesRoundTrip) {
