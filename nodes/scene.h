@@ -139,7 +139,7 @@ private:
     /// from 4 KiB to 32 MiB, instead of one heap allocation per node. Chunks of 1 MiB and more are
     /// whole huge pages, all of which the arena uses. Nothing is freed before the scene: a node's
     /// fields are reserved once from what the last node of its type stored, so regrowth is rare.
-    /// A size-class pool touched 9.5 MB more of a 100k-node world (56-byte entries rounded to 64,
+    /// A size-class pool raised a 100k-node world's peak by 15 MB (56-byte entries rounded to 64,
     /// a partly used chunk per size); bench/RESULTS.md. Declared before the node blocks, so it
     /// outlives the nodes.
     class FieldArena : public std::pmr::memory_resource {
