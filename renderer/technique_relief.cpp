@@ -20,9 +20,8 @@
 // takes parallax's guess from the entry without any step. Then the crossing is interpolated inside the final bracket
 // (Tatarchuk 2006, POM). When the first sample is already at the surface (A = 1) there is no
 // bracket, the unshifted uv is exact and its texel gives the normal; so does the last sample's
-// texel wherever the result lies within half a pixel and half a level texel of it; elsewhere
-// the normal is one more pass of the march's loop, so every normal-map fetch is the loop's one
-// fetch. Taps: at most n + 1 + 2 heights, plus 1 normal. spec/techniques.md "relief".
+// texel wherever the result lies within half a pixel and half a level texel of it. Taps: at
+// most n + 1 + 2 heights, plus 1 normal. spec/techniques.md "relief".
 #include "internal/height_technique.h"
 #include "internal/techniques.h"
 
@@ -38,18 +37,27 @@ int reliefRefinements(float bracketTexels) {
     float effort = bracketTexels * bumpLayerScale;
     return effort > 4.0 ? RELIEF_REFINEMENTS : (effort > 1.0 ? 1 : 0);
 }
+// The ray parameter of the last height fetch. Its texel gives the result's normal where the
+// result lies within half a pixel and half a texel of the march level of that sample (exactly
+// on it: the entry at the surface, A = 1, or a bracket ending on the surface; or a shift
+// smaller than that): no fetch resolves more there.
+float reliefLastT = 0.0;
+bool reliefNormalFromLastTexel = false;
 // The mip level every height fetch of the march (and the normal fetch) reads, fixed once per pixel: a bilinear read
 // of one level where textureGrad blends two on a minified surface (trilinear), half the
 // texels; level 0 on a magnified surface, which reads as before.
 float reliefLevel = 0.0;
-// The height at `uv` in that level: one fetch. From the normal map's alpha it keeps the
-// whole texel in bumpLastTexel, the normal there.
-float reliefFetchHeight(vec2 uv) {
+// The normal map's texel at `uv` in that level: one fetch.
+vec4 reliefFetchNormalTexel(vec2 uv) {
     ++bumpTaps;
+    return textureLod(bumpNormalMap, uv, reliefLevel);
+}
+float reliefFetchHeight(vec2 uv) {
 #ifdef HAS_HEIGHT_MAP
+    ++bumpTaps;
     return textureLod(bumpHeightMap, uv, reliefLevel).r;
 #else
-    bumpLastTexel = textureLod(bumpNormalMap, uv, reliefLevel);
+    bumpLastTexel = reliefFetchNormalTexel(uv);
     return bumpLastTexel.a;
 #endif
 }
@@ -90,7 +98,7 @@ vec2 bumpShiftedUV(BumpSurface s) {
     // gap g = layer − A. (above, aboveGap): the last sample above the surface (g > 0);
     // (below, belowGap): the first at or below it, once `bracketed`.
     float above = 0.0;
-    float aboveGap = 1.0;
+    float aboveGap = 1.0 - reliefFetchHeight(s.uv);
     float below = 1.0;
     float belowGap = 0.0;
     bool bracketed = false;
@@ -100,20 +108,20 @@ vec2 bumpShiftedUV(BumpSurface s) {
     // minified surface, where a texel of the level is about a pixel (fewer refinements there).
     int steps = reliefRefinements(shiftTexels / float(layers)) +
                 (linear || footprint > 1.0 || !(shiftTexels * bumpLayerScale > 0.5) ? 0 : 1);
-    // One loop for every fetch of the normal map: the entry (pass 0), the linear search, the
-    // refinements and, where the last texel does not give the result's normal, a last pass
-    // that fetches it. llvmpipe runs a loop until every pixel of its SIMD block is done, and
-    // the fetch of a pass whatever pixels are still in it, so one loop costs the block
-    // max(1 + k + r + normal) fetches where separate fetches and loops cost each one's maximum.
-    // At most 1 + layers + 1 + RELIEF_REFINEMENTS + 1 passes.
-    float t = 0.0;
-    bool normalPass = false;
-    for (int i = 0; i <= BUMP_MAX_LAYERS + RELIEF_REFINEMENTS + 2; ++i) {
-        float gap = (1.0 - t) - reliefFetchHeight(t > 0.0 ? s.uv + t * shiftUV : s.uv);
-        if (normalPass) break;
-        if (i == 0) {
-            aboveGap = gap;
-        } else if (gap > 0.0) {
+    // One loop for the linear search and the refinements: llvmpipe runs a loop until every
+    // pixel of its SIMD block is done, so one loop costs the block max(k + r) passes, two
+    // loops max(k) + max(r). At most layers + 1 + RELIEF_REFINEMENTS passes.
+    for (int i = 1; i <= BUMP_MAX_LAYERS + RELIEF_REFINEMENTS + 1; ++i) {
+        bool searching = linear && !bracketed;
+        if (!(aboveGap > 0.0) || (!searching && steps <= 0)) break;
+        // The linear search's layer i; the parallax step, where the ray meets the plane at
+        // the height of the last sample above; or the false-position step of the bracket.
+        float t = searching ? float(i) / float(layers)
+                            : (bracketed ? reliefCrossing(above, aboveGap, below, belowGap) : above + aboveGap);
+        float gap = (1.0 - t) - reliefFetchHeight(s.uv + t * shiftUV);
+        reliefLastT = t;
+        if (!searching) --steps;
+        if (gap > 0.0) {
             above = t;
             aboveGap = gap;
         } else {
@@ -121,37 +129,24 @@ vec2 bumpShiftedUV(BumpSurface s) {
             belowGap = gap;
             bracketed = true;
         }
-        bool searching = linear && !bracketed;
-        if (aboveGap > 0.0 && (searching || steps > 0)) {
-            // The linear search's layer i + 1; the parallax step, where the ray meets the plane
-            // at the height of the last sample above; or the false-position step of the bracket.
-            if (!searching) --steps;
-            t = searching ? float(i + 1) / float(layers)
-                          : (bracketed ? reliefCrossing(above, aboveGap, below, belowGap) : above + aboveGap);
-            continue;
-        }
-        // Interpolated inside the final bracket (POM); without one, parallax's guess from the
-        // last sample above (0 at the entry when it is at the surface). The last texel gives the
-        // normal where the result is that sample or within half a pixel and half a texel of the
-        // march level of it: no fetch resolves more there.
-        float result = bracketed ? reliefCrossing(above, aboveGap, below, belowGap) : above + max(aboveGap, 0.0);
-#ifdef HAS_HEIGHT_MAP
-        bool fetchNormal = false;  // the normal map is fetched apart (bumpPerturbedNormal)
-#else
-        bool fetchNormal = !(result == t || abs(result - t) * shiftLength <= reuseTexels);
-#endif
-        t = result;
-        if (!fetchNormal) break;
-        normalPass = true;
     }
+    // Interpolated inside the final bracket (POM); without one, parallax's guess from the last
+    // sample above (0 at the entry when it is at the surface).
+    float t = bracketed ? reliefCrossing(above, aboveGap, below, belowGap) : above + max(aboveGap, 0.0);
+    reliefNormalFromLastTexel = t == reliefLastT || abs(t - reliefLastT) * shiftLength <= reuseTexels;
     return t > 0.0 ? s.uv + t * shiftUV : s.uv;
 }
 vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) {
 #ifdef HAS_HEIGHT_MAP
     return bumpMappedNormal(s, uv);
 #else
-    // The texel of the march's last pass: at the result, or within D of it.
-    return bumpDecodedNormal(s, bumpLastTexel);
+    // A loop of at most one pass where an if would do: llvmpipe (Mesa 22.3) runs both sides of
+    // an if for its whole SIMD block, but skips a loop that no pixel of the block enters, so a
+    // block whose pixels all reuse their last texel (flat tops, small shifts) makes no normal
+    // fetch. The fetch reads the march's level, as the reused texel does.
+    vec4 texel = bumpLastTexel;
+    for (int i = reliefNormalFromLastTexel ? 1 : 0; i < 1; ++i) texel = reliefFetchNormalTexel(uv);
+    return bumpDecodedNormal(s, texel);
 #endif
 }
 float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) { return 1.0; }
