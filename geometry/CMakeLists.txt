@@ -18,3 +18,7 @@ add_library(bumpview_geometry
 add_library(bumpview::geometry ALIAS bumpview_geometry)
 find_package(Threads REQUIRED)
 target_link_libraries(bumpview_geometry PUBLIC bumpview::nodes glm::glm PRIVATE Threads::Threads bumpview::warnings bumpview::fuzz_coverage)
+# The library never reads errno nor enables floating-point traps; without these GCC keeps a
+# libm call beside every sqrt and does not turn conditional divisions into selects,
+# which stops the tangent kernel's loops from vectorizing (geometry/tangents.cpp).
+target_compile_options(bumpview_geometry PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -fno-trapping-math>)

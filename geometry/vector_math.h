@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -28,38 +29,44 @@ Vec normalizeOr(Vec v, Vec fallback) {
     return v / std::sqrt(glm::dot(v, v));
 }
 
-/// atan(r) for r in [0, 1]. Range reduction atan(r) = π/4 + atan((r − 1)/(r + 1)) keeps the
-/// argument below tan(π/8), where the Taylor series to t¹⁹ is off by less than 0.4143²¹/21 < 5e-10.
-/// Several times cheaper than std::acos/std::atan2 and exact enough for angle weights.
-inline double atanUnit(double r) {
-    constexpr double kTanPiOver8 = 0.41421356237309503;
-    double base = 0.0;
-    if (r > kTanPiOver8) {
-        r = (r - 1.0) / (r + 1.0);
-        base = 0.78539816339744831;
-    }
-    // r·(1 − r²/3 + r⁴/5 − … − r¹⁸/19) in Estrin's form: pairs of terms, then powers
-    // r⁴, r⁸, r¹⁶, so the chain of dependent operations is 5 long instead of Horner's 10.
-    const double x = r * r, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-    const double q0 = 1.0 - x * (1.0 / 3), q1 = 1.0 / 5 - x * (1.0 / 7), q2 = 1.0 / 9 - x * (1.0 / 11),
-                 q3 = 1.0 / 13 - x * (1.0 / 15), q4 = 1.0 / 17 - x * (1.0 / 19);
-    const double series = (q0 + q1 * x2) + (q2 + q3 * x2) * x4 + q4 * x8;
-    return base + r * series;
+/// atan(r) for r in [0, 1], float or double. Range reduction atan(r) = π/4 + atan((r − 1)/(r + 1))
+/// keeps the argument below tan(π/8), where the Taylor series to x¹⁵ is off by less than
+/// 0.4143¹⁷/17 < 2e-8. Branch-free (selects only), so loops over lanes of triangles vectorize.
+/// Several times cheaper than std::atan2 and exact enough for angle weights.
+template <class T>
+inline T atanUnit(T r) {
+    const bool reduce = r > T(0.41421356237309503);  // tan(π/8)
+    const T reduced = (r - T(1)) / (r + T(1));  // computed either way: a select, not a branch
+    const T x = reduce ? reduced : r;
+    const T base = reduce ? T(0.78539816339744831) : T(0);
+    // x·(1 − x²/3 + x⁴/5 − … − x¹⁴/15) in Estrin's form: pairs of terms, then powers x⁴ and
+    // x⁸, so the chain of dependent operations is 4 long instead of Horner's 8.
+    const T x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+    const T q0 = T(1) - x2 * T(1.0 / 3), q1 = T(1.0 / 5) - x2 * T(1.0 / 7), q2 = T(1.0 / 9) - x2 * T(1.0 / 11),
+            q3 = T(1.0 / 13) - x2 * T(1.0 / 15);
+    return base + x * ((q0 + q1 * x4) + (q2 + q3 * x4) * x8);
 }
 
 /// The angle (radians, [0, π]) whose sine is proportional to `sine` >= 0 and cosine to
-/// `cosine`, i.e. atan2(sine, cosine); 0 when both are 0 or either is not finite.
-inline double angleFromSineCosine(double sine, double cosine) {
-    constexpr double kPi = 3.14159265358979324;
-    const double x = std::abs(cosine);
-    if (!(sine > 0.0 || x > 0.0) || !std::isfinite(sine) || !std::isfinite(x)) return 0.0;
-    const double first = sine <= x ? atanUnit(sine / x) : kPi / 2.0 - atanUnit(x / sine);
-    return cosine < 0.0 ? kPi - first : first;
+/// `cosine`, i.e. atan2(sine, cosine); 0 when both are 0 or either is not finite. Error
+/// (tests/geometry/tangents_test.cpp AngleWeights): < 3e-8 rad in double, < 1e-6 rad in float.
+/// Branch-free, like atanUnit.
+template <class T>
+inline T angleFromSineCosine(T sine, T cosine) {
+    constexpr T kPi = T(3.14159265358979324);
+    constexpr T kLargest = std::numeric_limits<T>::max();
+    const T x = std::abs(cosine);
+    const T low = sine < x ? sine : x, high = sine < x ? x : sine;
+    const bool valid = (high > T(0)) & (high <= kLargest) & (sine <= kLargest) & (x <= kLargest);  // `&`: no branches
+    const T a = atanUnit(low / (valid ? high : T(1)));  // garbage when not valid, then dropped
+    const T first = sine <= x ? a : kPi / T(2) - a;
+    const T angle = cosine < T(0) ? kPi - first : first;
+    return valid ? angle : T(0);
 }
 
 /// The angles (radians) at corners 0, 1, 2 of the triangle with edges e1 = p1 − p0 and
 /// e2 = p2 − p0, given its sine term |e1 × e2|: two by angleFromSineCosine and, when the
-/// triangle has an area, the third as π minus them (they add up to π; error < 1e-9 rad).
+/// triangle has an area, the third as π minus them (they add up to π).
 inline void triangleAnglesInto(glm::dvec3 e1, glm::dvec3 e2, double sine, double angles[3]) {
     constexpr double kPi = 3.14159265358979324;
     const glm::dvec3 e3 = e2 - e1;  // corner 1 to corner 2

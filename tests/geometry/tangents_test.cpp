@@ -1,8 +1,11 @@
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "geometry/tangents.h"
+#include "geometry/vector_math.h"
 #include "geometry_test_util.h"
 
 namespace bumpview::geometry {
@@ -55,6 +58,48 @@ TEST(Tangents, MirroredUvsGiveMinusOne) {
         const glm::vec3 b = m.tangents[v].w * glm::cross(m.normals[v], glm::vec3(m.tangents[v]));
         EXPECT_EQ(b, glm::vec3(0, 1, 0)) << "B follows +T";
     }
+}
+
+TEST(Tangents, SkewedQuadGivesTheSameFramesAtAnyScale) {
+    // The per-triangle arithmetic is single precision on edges scaled to unit size, so tiny and
+    // huge coordinates (whose squared lengths would underflow or overflow a float) give the frames
+    // of the unit quad.
+    const glm::vec2 uv[4] = {{0.1f, 0.2f}, {0.9f, 0.3f}, {0.8f, 0.7f}, {0.0f, 1.0f}};
+    const MeshData unit = quad(uv);
+    for (const float scale : {1e-15f, 1e-8f, 1e8f, 1e15f}) {
+        SCOPED_TRACE(scale);
+        const MeshData m = quad(uv, glm::vec3(scale));
+        ASSERT_EQ(m.tangents.size(), unit.tangents.size());
+        for (std::size_t v = 0; v < m.vertexCount(); ++v) {
+            EXPECT_NEAR(glm::length(glm::vec3(m.tangents[v]) - glm::vec3(unit.tangents[v])), 0.0f, 1e-6f) << v;
+            EXPECT_EQ(m.tangents[v].w, unit.tangents[v].w) << v;
+        }
+    }
+}
+
+/// The largest error (radians) of detail::angleFromSineCosine<T> against std::atan2 in double
+/// over angles in [0, π] and lengths from 1e-30 to 1e30.
+template <class T>
+double largestAngleError() {
+    double largest = 0.0;
+    for (int i = 0; i <= 20000; ++i) {
+        const double angle = M_PI * i / 20000.0;
+        for (const double length : {1e-30, 1e-3, 1.0, 7.0, 1e30}) {
+            const T sine = T(length * std::sin(angle)), cosine = T(length * std::cos(angle));
+            const double exact = std::atan2(double(sine), double(cosine));
+            largest = std::max(largest, std::abs(double(detail::angleFromSineCosine(sine, cosine)) - exact));
+        }
+    }
+    return largest;
+}
+
+TEST(Tangents, AngleWeightsKeepTheirStatedErrorBounds) {
+    // spec/geometry.md "Tangent frames": < 3e-8 rad in double, < 1e-6 rad in float.
+    EXPECT_LT(largestAngleError<double>(), 3e-8);
+    EXPECT_LT(largestAngleError<float>(), 1e-6);
+    EXPECT_EQ(detail::angleFromSineCosine(0.0f, 0.0f), 0.0f);
+    EXPECT_EQ(detail::angleFromSineCosine(std::numeric_limits<float>::infinity(), 1.0f), 0.0f);
+    EXPECT_EQ(detail::angleFromSineCosine(1.0f, std::numeric_limits<float>::quiet_NaN()), 0.0f);
 }
 
 TEST(Tangents, RotatedAndSkewedUvsMatchAHandComputedReference) {
