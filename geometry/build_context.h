@@ -56,7 +56,8 @@ struct BuildContext {
 struct Points {
     std::span<const glm::vec3> values;  ///< The Coordinate node's own array, or `storage`.
     std::vector<glm::vec3> storage;     ///< CoordinateDouble points converted to float.
-    std::vector<bool> valid;
+    std::vector<bool> valid;  ///< Empty when every point is finite.
+    bool isValid(std::size_t i) const { return valid.empty() || valid[i]; }
 };
 Points readPoints(const BuildContext& context, const nodes::Node* coord);
 

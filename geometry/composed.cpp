@@ -34,7 +34,7 @@ public:
                 }
                 return false;
             }
-            if (!valid_[static_cast<std::size_t>(i)]) {
+            if (!valid_.empty() && !valid_[static_cast<std::size_t>(i)]) {
                 ++nonFinite_;
                 return false;
             }
@@ -144,6 +144,7 @@ MeshData buildIndexedFaceSet(const BuildContext& context) {
     if (a.colors && !colorsByPoint) soup.cornerColor.reserve(coordIndex.size());
     if (indexedTexCoords) soup.cornerTexCoord.reserve(coordIndex.size());
 
+    const bool cornerLists = ((a.normals || a.tangents) && !normalsByPoint) || (a.colors && !colorsByPoint) || indexedTexCoords;
     FaceChecker checker{context, soup.points, points.valid, "coordIndex"};
     std::size_t face = 0;
     for (std::size_t start = 0; start < coordIndex.size();) {
@@ -154,8 +155,10 @@ MeshData buildIndexedFaceSet(const BuildContext& context) {
             continue;
         }
         if (checker.accept(std::span{coordIndex}.subspan(start, end - start), start)) {
-            for (std::size_t k = start; k < end; ++k) {
-                soup.cornerPoint.push_back(static_cast<std::uint32_t>(coordIndex[k]));
+            // Checked above: every index is a point, so it converts to uint32 as it is.
+            soup.cornerPoint.insert(soup.cornerPoint.end(), coordIndex.begin() + static_cast<std::ptrdiff_t>(start),
+                                    coordIndex.begin() + static_cast<std::ptrdiff_t>(end));
+            for (std::size_t k = start; k < end && cornerLists; ++k) {
                 // §13.3.6: per-vertex indices follow coordIndex's layout (or are
                 // coordIndex); per-face ones count faces (or are the face number).
                 const auto faceNumber = static_cast<std::int32_t>(face);

@@ -38,7 +38,7 @@ public:
                 previous = kNone;
                 continue;
             }
-            if (!points_.valid[static_cast<std::size_t>(i)]) {
+            if (!points_.isValid(static_cast<std::size_t>(i))) {
                 previous = kNone;
                 continue;
             }
@@ -142,7 +142,7 @@ MeshData buildPointSet(const BuildContext& context) {
     const bool withColors = context.requirements.colors && context.child("color") != nullptr;
     std::size_t missing = 0;
     for (std::size_t i = 0; i < points.values.size(); ++i) {
-        if (!points.valid[i]) continue;
+        if (!points.isValid(i)) continue;
         if (mesh.indices.size() >= kMaxPrimitivesPerShape) {
             context.error("more than " + std::to_string(kMaxPrimitivesPerShape) + " points; the rest is dropped");
             break;

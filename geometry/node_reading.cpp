@@ -24,16 +24,15 @@ Points readPoints(const BuildContext& context, const nodes::Node* coord) {
         for (const glm::dvec3& p : *precise) result.storage.emplace_back(p);
         result.values = result.storage;
     }
-    result.valid.resize(result.values.size());
     std::size_t bad = 0, first = 0;
     for (std::size_t i = 0; i < result.values.size(); ++i) {
-        result.valid[i] = isFinite(result.values[i]);
-        if (!result.valid[i] && bad++ == 0) first = i;
+        if (!isFinite(result.values[i]) && bad++ == 0) first = i;
     }
-    if (bad > 0)
-        context.warning(std::to_string(bad) + " coordinate point" + (bad == 1 ? " is" : "s are") +
-                        " not finite (the first is point " + std::to_string(first) +
-                        "); whatever uses them is skipped");
+    if (bad == 0) return result;  // `valid` stays empty: every point is valid
+    result.valid.resize(result.values.size());
+    for (std::size_t i = 0; i < result.values.size(); ++i) result.valid[i] = isFinite(result.values[i]);
+    context.warning(std::to_string(bad) + " coordinate point" + (bad == 1 ? " is" : "s are") +
+                    " not finite (the first is point " + std::to_string(first) + "); whatever uses them is skipped");
     return result;
 }
 
