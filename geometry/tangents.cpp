@@ -247,11 +247,17 @@ void generateTangentsInto(MeshData& mesh, std::size_t set) {
             glm::vec4& tangent = mesh.tangents[v];
             const bool negativeSide = v >= originalCount || handedness[v] == 2;
             const glm::vec3 sum = v < originalCount && handedness[v] == 2 ? negative[v] : glm::vec3{tangent};
-            const glm::vec3 n = normalizeOr(mesh.normals[v], glm::vec3{0.0f, 0.0f, 1.0f});
+            // Normals are usually unit already: one square root and a multiplication then, and
+            // normalizeOr's scaling only for lengths whose square could leave the float range.
+            const glm::vec3 given = mesh.normals[v];
+            const float given2 = glm::dot(given, given);
+            const glm::vec3 n = given2 > 1e-30f && given2 < 1e30f
+                                    ? given * (1.0f / std::sqrt(given2))
+                                    : normalizeOr(given, glm::vec3{0.0f, 0.0f, 1.0f});
             const glm::vec3 orthogonal = sum - n * glm::dot(n, sum);
             // A sum that (nearly) cancels has no direction worth keeping.
             const float kept = glm::length(orthogonal);
-            glm::vec3 direction = kept > 1e-6f ? orthogonal / kept : perpendicularTangent(n);
+            glm::vec3 direction = kept > 1e-6f ? orthogonal * (1.0f / kept) : perpendicularTangent(n);
             if (!detail::isFinite(direction)) direction = perpendicularTangent(n);
             tangent = glm::vec4{direction, negativeSide ? -1.0f : 1.0f};
         }
