@@ -1,11 +1,14 @@
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/cli_support.h"
 #include "apps/commands.h"
+#include "conform/discovery.h"
 #include "core/diagnostics.h"
 #include "parser/load.h"
 #include "platform/osmesa_context.h"
@@ -23,7 +26,9 @@ void addCheckCommand(CLI::App& app) {
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
         "check", "Load worlds and print every diagnostic that rendering them would give (exit 1 on errors)");
-    command->add_option("FILE", options->files, "VRML 2.0 / X3D classic / X3D XML files, possibly gzipped")->required();
+    command->add_option("FILE", options->files,
+                        "VRML 2.0 / X3D classic / X3D XML files, possibly gzipped; a folder: every world under it")
+        ->required();
     command->add_option("--method", options->method,
                         "technique whose needs are checked (tangents, normal and height maps)")
         ->capture_default_str();
@@ -33,7 +38,20 @@ void addCheckCommand(CLI::App& app) {
         // One headless context for every file, made when the first file is prepared.
         std::unique_ptr<platform::OsMesaContext> context;
         bool errors = false;
-        for (const std::string& file : options->files) {
+        std::vector<std::string> files;
+        for (const std::string& path : options->files) {
+            std::error_code error;
+            if (!std::filesystem::is_directory(path, error)) {
+                files.push_back(path);  // a missing file is reported by the reader, with its name
+                continue;
+            }
+            core::DiagnosticList found;
+            const std::vector<conform::WorldFile> worlds = conform::findWorlds({path}, found);
+            if (worlds.empty()) found.error({}, "no world files (.wrl, .x3dv, .x3d, gzipped too) under '" + path + "'");
+            errors = printUnlocatedDiagnostics("check", found) != 0 || errors;
+            for (const conform::WorldFile& world : worlds) files.push_back(world.path.string());
+        }
+        for (const std::string& file : files) {
             core::SourceManager sources;
             core::DiagnosticList diagnostics;
             const std::unique_ptr<nodes::Scene> scene = parser::loadFile(file, sources, diagnostics);

@@ -20,3 +20,10 @@ set_tests_properties(bumpview_unknown_method PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME bumpview_check_parse_only COMMAND bumpview check --parse-only
          ${PROJECT_SOURCE_DIR}/tests/hostile/data/bad_indices.wrl)
 set_tests_properties(bumpview_check_parse_only PROPERTIES FAIL_REGULAR_EXPRESSION "warning|error")
+# A folder argument checks every world under it; a folder without any is an error.
+add_test(NAME bumpview_check_folder COMMAND bumpview check ${PROJECT_SOURCE_DIR}/tests/hostile/data)
+set_tests_properties(bumpview_check_folder PROPERTIES PASS_REGULAR_EXPRESSION
+  "bad_indices\\.wrl:3:12: warning: 'IndexedFaceSet': 'coordIndex' value -7 at position 6 is out of range")
+add_test(NAME bumpview_check_empty_folder COMMAND bumpview check ${PROJECT_SOURCE_DIR}/worlds/textures)
+set_tests_properties(bumpview_check_empty_folder PROPERTIES PASS_REGULAR_EXPRESSION
+  "^bumpview check: error: no world files \\(\\.wrl, \\.x3dv, \\.x3d, gzipped too\\) under '[^']*worlds/textures'\n$")
