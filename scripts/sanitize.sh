@@ -6,7 +6,9 @@
 # timeout or sanitizer report fails. Build type Sanitize: -O2 with line tables (CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"  # third-party leaks only
+# Third-party leaks only; the suppressed-leak summary is not printed, since the hostile tests
+# compare `bumpview check` output (which now uses OSMesa) with what they expect.
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 # ASan's frames are bigger: 1000 nested nodes (the default nesting limit) need 10-12 MiB of
 # stack in this build against under 1 MiB in the release build (spec/limits.md, "Stack use").
 ulimit -s 32768
