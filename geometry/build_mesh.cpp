@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "geometry/build_context.h"
 #include "geometry/limits.h"
@@ -54,42 +55,58 @@ glm::vec2 transformed(const glm::mat3& m, glm::vec2 uv) {
     return {r.x, r.y};
 }
 
-/// The last guard: whatever arithmetic did, no NaN or infinity leaves buildMesh.
-/// Also sets the mesh's bounds. Vertex ranges are checked on several threads.
-std::size_t replaceNonFiniteAndBound(MeshData& mesh) {
-    const std::size_t vertexCount = mesh.positions.size();
-    const std::size_t parts = detail::partCount(vertexCount);
-    std::vector<std::size_t> replaced(parts, 0);
-    std::vector<glm::vec3> low(parts, glm::vec3{std::numeric_limits<float>::max()});
-    std::vector<glm::vec3> high(parts, glm::vec3{std::numeric_limits<float>::lowest()});
-    detail::parallelRanges(vertexCount, parts, [&](std::size_t part, std::size_t begin, std::size_t end) {
+/// The last guard: whatever arithmetic did, no NaN or infinity leaves buildMesh. Also
+/// finds the mesh's bounds. Vertex ranges are checked on several threads, each range's
+/// sums kept apart so the result does not depend on the threads; `parts` bounds the
+/// number of ranges. Only the arrays buildMesh keeps are checked (`keep*`).
+class FiniteGuard {
+public:
+    FiniteGuard(MeshData& mesh, std::size_t parts, bool keepNormals, std::size_t keepTexCoordSets, bool keepColors)
+        : mesh_{mesh}, replaced_(parts, 0), low_(parts, glm::vec3{std::numeric_limits<float>::max()}),
+          high_(parts, glm::vec3{std::numeric_limits<float>::lowest()}), keepNormals_{keepNormals},
+          keepTexCoordSets_{keepTexCoordSets}, keepColors_{keepColors} {}
+
+    void check(std::size_t part, std::size_t begin, std::size_t end) {
         auto fix = [&](auto& values, auto fallback) {
             for (std::size_t v = begin; v < end && v < values.size(); ++v) {
                 if (!detail::isFinite(values[v])) {
                     values[v] = fallback;
-                    ++replaced[part];
+                    ++replaced_[part];
                 }
             }
         };
-        fix(mesh.positions, glm::vec3{0.0f});
-        fix(mesh.normals, glm::vec3{0.0f, 0.0f, 1.0f});
-        for (auto& set : mesh.texCoords) fix(set, glm::vec2{0.0f});
-        fix(mesh.colors, glm::vec4{1.0f});
-        fix(mesh.tangents, glm::vec4{1.0f, 0.0f, 0.0f, 1.0f});
+        fix(mesh_.positions, glm::vec3{0.0f});
+        if (keepNormals_) fix(mesh_.normals, glm::vec3{0.0f, 0.0f, 1.0f});
+        for (std::size_t set = 0; set < mesh_.texCoords.size() && set < keepTexCoordSets_; ++set)
+            fix(mesh_.texCoords[set], glm::vec2{0.0f});
+        if (keepColors_) fix(mesh_.colors, glm::vec4{1.0f});
+        fix(mesh_.tangents, glm::vec4{1.0f, 0.0f, 0.0f, 1.0f});
         for (std::size_t v = begin; v < end; ++v) {
-            low[part] = glm::min(low[part], mesh.positions[v]);
-            high[part] = glm::max(high[part], mesh.positions[v]);
+            low_[part] = glm::min(low_[part], mesh_.positions[v]);
+            high_[part] = glm::max(high_[part], mesh_.positions[v]);
         }
-    });
-    std::size_t total = 0;
-    for (std::size_t part = 0; part < parts; ++part) {
-        total += replaced[part];
-        if (vertexCount == 0) continue;
-        mesh.boundsMin = part == 0 ? low[0] : glm::min(mesh.boundsMin, low[part]);
-        mesh.boundsMax = part == 0 ? high[0] : glm::max(mesh.boundsMax, high[part]);
     }
-    return total;
-}
+
+    /// Sets the bounds; returns how many values were replaced.
+    std::size_t finish() {
+        std::size_t total = 0;
+        for (std::size_t part = 0; part < replaced_.size(); ++part) {
+            total += replaced_[part];
+            if (mesh_.positions.empty()) continue;
+            mesh_.boundsMin = part == 0 ? low_[0] : glm::min(mesh_.boundsMin, low_[part]);
+            mesh_.boundsMax = part == 0 ? high_[0] : glm::max(mesh_.boundsMax, high_[part]);
+        }
+        return total;
+    }
+
+private:
+    MeshData& mesh_;
+    std::vector<std::size_t> replaced_;
+    std::vector<glm::vec3> low_, high_;
+    bool keepNormals_;
+    std::size_t keepTexCoordSets_;
+    bool keepColors_;
+};
 
 }  // namespace
 
@@ -117,14 +134,29 @@ MeshData buildMesh(const nodes::Node& geometry, const Requirements& requirements
         if (m == glm::mat3{1.0f}) continue;
         for (glm::vec2& uv : mesh.texCoords[set]) uv = transformed(m, uv);
     }
-    if (requirements.tangents && triangles && mesh.tangents.size() != mesh.positions.size() && !mesh.positions.empty())
-        generateTangentsInto(mesh, requirements.tangentSet);
+    const bool keepNormals = requirements.normals && triangles;
+    const std::size_t keepTexCoordSets = triangles ? requirements.texCoordSets : 0;
+    std::optional<FiniteGuard> guard;
+    if (requirements.tangents && triangles && mesh.tangents.size() != mesh.positions.size() && !mesh.positions.empty()) {
+        // Split vertices at most double the count, so this many parts cover the final pass's.
+        guard.emplace(mesh, detail::partCount(2 * mesh.positions.size()), keepNormals, keepTexCoordSets,
+                      requirements.colors);
+        generateTangentsInto(mesh, requirements.tangentSet,
+                             [&](std::size_t part, std::size_t begin, std::size_t end) { guard->check(part, begin, end); });
+    }
     if (!requirements.tangents || !triangles) mesh.tangents.clear();
-    if (!requirements.normals || !triangles) mesh.normals.clear();
+    if (!keepNormals) mesh.normals.clear();
     if (!requirements.colors) mesh.colors.clear();
-    if (mesh.texCoords.size() > requirements.texCoordSets || !triangles) mesh.texCoords.resize(triangles ? requirements.texCoordSets : 0);
+    if (mesh.texCoords.size() > keepTexCoordSets || !triangles) mesh.texCoords.resize(keepTexCoordSets);
+    if (!guard) {
+        const std::size_t vertexCount = mesh.positions.size();
+        const std::size_t parts = detail::partCount(vertexCount);
+        guard.emplace(mesh, parts, keepNormals, keepTexCoordSets, requirements.colors);
+        detail::parallelRanges(vertexCount, parts,
+                               [&](std::size_t part, std::size_t begin, std::size_t end) { guard->check(part, begin, end); });
+    }
 
-    if (const std::size_t replaced = replaceNonFiniteAndBound(mesh); replaced > 0)
+    if (const std::size_t replaced = guard->finish(); replaced > 0)
         sink.warning(node->loc(), "'" + node->type().name() + "': " + std::to_string(replaced) +
                                       " vertex values overflowed to non-finite numbers and were replaced");
     // Subdivided points interpolate the triangles' corners, so the bounds computed above hold.

@@ -146,7 +146,9 @@ void contributeBatch(TriangleBatch& b) {
 
 }  // namespace
 
-void generateTangentsInto(MeshData& mesh, std::size_t set) {
+void generateTangentsInto(MeshData& mesh, std::size_t set) { generateTangentsInto(mesh, set, nullptr); }
+
+void generateTangentsInto(MeshData& mesh, std::size_t set, const FinishedVertices& finished) {
     BUMPVIEW_ASSERT(mesh.primitive == Primitive::Triangles, "geometry::generateTangentsInto(): needs triangles");
     BUMPVIEW_ASSERT(mesh.normals.size() == mesh.positions.size(), "geometry::generateTangentsInto(): needs normals");
     BUMPVIEW_ASSERT(set < mesh.texCoords.size() && mesh.texCoords[set].size() == mesh.positions.size(),
@@ -241,7 +243,7 @@ void generateTangentsInto(MeshData& mesh, std::size_t set) {
 
     // Each sum made orthogonal to the normal and normalized.
     const std::size_t vertexCount = mesh.positions.size();
-    detail::parallelRanges(vertexCount, detail::partCount(vertexCount), [&](std::size_t, std::size_t begin,
+    detail::parallelRanges(vertexCount, detail::partCount(vertexCount), [&](std::size_t part, std::size_t begin,
                                                                             std::size_t end) {
         for (std::size_t v = begin; v < end; ++v) {
             glm::vec4& tangent = mesh.tangents[v];
@@ -261,6 +263,7 @@ void generateTangentsInto(MeshData& mesh, std::size_t set) {
             if (!detail::isFinite(direction)) direction = perpendicularTangent(n);
             tangent = glm::vec4{direction, negativeSide ? -1.0f : 1.0f};
         }
+        if (finished) finished(part, begin, end);
     });
 }
 

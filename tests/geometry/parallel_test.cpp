@@ -34,6 +34,8 @@ void expectSameMesh(const MeshData& a, const MeshData& b) {
     for (std::size_t s = 0; s < a.texCoords.size(); ++s) EXPECT_TRUE(bitwiseEqual(a.texCoords[s], b.texCoords[s]));
     EXPECT_TRUE(bitwiseEqual(a.tangents, b.tangents));
     EXPECT_TRUE(bitwiseEqual(a.indices, b.indices));
+    EXPECT_EQ(std::memcmp(&a.boundsMin, &b.boundsMin, sizeof(glm::vec3)), 0);
+    EXPECT_EQ(std::memcmp(&a.boundsMax, &b.boundsMax, sizeof(glm::vec3)), 0);
 }
 
 /// A wavy side × side grid as an IndexedTriangleSet with irregular diagonals and

@@ -247,6 +247,35 @@ TEST(Tangents, UseTheRequestedSetAfterItsTransform) {
     EXPECT_TRUE(diagnostics.all().empty());
 }
 
+// buildMesh's last guard runs inside the tangents' final pass when tangents are made, else
+// on its own: both replace the same values, report the same count and find the same bounds.
+TEST(Tangents, OverflowingTexCoordsAreReplacedWithOrWithoutTangents) {
+    NodeFactory f;
+    nodes::Node& set = f.make("IndexedTriangleSet");
+    set.set("coord", &coordinate(f, {{0, 0, 0}, {1, 0, 0}, {0, 1, -2}}));
+    set.set("index", nodes::MFInt32{0, 1, 2});
+    nodes::Node& texCoord = f.make("TextureCoordinate");
+    texCoord.set("point", nodes::MFVec2f{{0, 0}, {10, 0}, {0, 10}});
+    set.set("texCoord", &texCoord);
+    for (const bool tangents : {true, false}) {
+        SCOPED_TRACE(tangents);
+        Requirements r = allOf(tangents);
+        r.texCoordTransforms = {glm::mat3(glm::vec3(1e38f, 0, 0), glm::vec3(0, 1e38f, 0), glm::vec3(0, 0, 1))};
+        core::DiagnosticList diagnostics;
+        const MeshData m = buildMesh(set, r, diagnostics);
+        EXPECT_TRUE(allFinite(m));
+        EXPECT_EQ(m.tangents.size(), tangents ? 3u : 0u);
+        ASSERT_EQ(m.texCoords.size(), 1u);
+        EXPECT_EQ(m.texCoords[0][1], glm::vec2(0, 0));  // (1e39, 0): both replaced as one value
+        EXPECT_EQ(m.boundsMin, glm::vec3(0, 0, -2));
+        EXPECT_EQ(m.boundsMax, glm::vec3(1, 1, 0));
+        ASSERT_EQ(diagnostics.all().size(), 1u);
+        EXPECT_NE(describe(diagnostics.all()[0]).find("2 vertex values overflowed to non-finite numbers and were replaced"),
+                  std::string::npos)
+            << describe(diagnostics.all()[0]);
+    }
+}
+
 TEST(Tangents, SphereFramesAreOrthonormalEverywhere) {
     NodeFactory f;
     core::DiagnosticList diagnostics;
