@@ -67,11 +67,16 @@ public:
           keepTexCoordSets_{keepTexCoordSets}, keepColors_{keepColors} {}
 
     void check(std::size_t part, std::size_t begin, std::size_t end) {
+        // Counts and bounds in locals: stores to the members could alias the arrays, which
+        // kept GCC from holding them in registers.
+        std::size_t replaced = 0;
         auto fix = [&](auto& values, auto fallback) {
-            for (std::size_t v = begin; v < end && v < values.size(); ++v) {
-                if (!detail::isFinite(values[v])) {
-                    values[v] = fallback;
-                    ++replaced_[part];
+            auto* data = values.data();
+            const std::size_t stop = std::min(end, values.size());
+            for (std::size_t v = begin; v < stop; ++v) {
+                if (!detail::isFinite(data[v])) {
+                    data[v] = fallback;
+                    ++replaced;
                 }
             }
         };
@@ -81,10 +86,15 @@ public:
             fix(mesh_.texCoords[set], glm::vec2{0.0f});
         if (keepColors_) fix(mesh_.colors, glm::vec4{1.0f});
         fix(mesh_.tangents, glm::vec4{1.0f, 0.0f, 0.0f, 1.0f});
+        glm::vec3 low = low_[part], high = high_[part];
+        const glm::vec3* positions = mesh_.positions.data();
         for (std::size_t v = begin; v < end; ++v) {
-            low_[part] = glm::min(low_[part], mesh_.positions[v]);
-            high_[part] = glm::max(high_[part], mesh_.positions[v]);
+            low = glm::min(low, positions[v]);
+            high = glm::max(high, positions[v]);
         }
+        low_[part] = low;
+        high_[part] = high;
+        replaced_[part] += replaced;
     }
 
     /// Sets the bounds; returns how many values were replaced.
