@@ -33,24 +33,15 @@ void parallelRanges(std::size_t count, std::size_t parts,
 /// The range of part `part` of `parts` in [0, count), as parallelRanges cuts it.
 inline std::size_t partBegin(std::size_t count, std::size_t parts, std::size_t part) { return count * part / parts; }
 
-/// Empties `values` and reserves room for `count` elements that a serial loop then
-/// appends (push_back), advised like resizeForWriting: unlike a resize, nothing is
-/// zero-filled before it is written (that fill was 6 % of a big mesh's build,
-/// bench/RESULTS.md "Geometry", round 2).
-template <class T>
-void reserveForWriting(std::vector<T>& values, std::size_t count) {
-    values.clear();
-    values.reserve(count);
-    core::adviseHugePages(values.data(), count * sizeof(T));
-}
-
 /// Sizes `values` to `count` elements for a loop that overwrites them all: a big
 /// array is first asked for huge pages, so filling it faults once per 2 MiB instead
 /// of once per 4 KiB (the page faults of fresh arrays were a third of the time,
 /// bench/RESULTS.md "Geometry").
 template <class T>
 void resizeForWriting(std::vector<T>& values, std::size_t count) {
-    reserveForWriting(values, count);
+    values.clear();
+    values.reserve(count);
+    core::adviseHugePages(values.data(), count * sizeof(T));
     values.resize(count);
 }
 

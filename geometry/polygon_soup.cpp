@@ -97,7 +97,8 @@ std::vector<std::uint32_t> triangulatedCorners(const PolygonSoup& soup, std::siz
         triangles += count - 2;
     }
     std::vector<std::uint32_t> corners;
-    reserveForWriting(corners, 3 * triangles);
+    resizeForWriting(corners, 3 * triangles);
+    std::uint32_t* out = corners.data();
     PolygonTriangulator triangulator;
     std::vector<std::uint32_t> local;
     for (std::size_t f = 0; f < faceCount; ++f) {
@@ -107,16 +108,16 @@ std::vector<std::uint32_t> triangulatedCorners(const PolygonSoup& soup, std::siz
         if (soup.convex || count == 3) {
             // The fan PolygonTriangulator makes for these, written in place.
             for (std::uint32_t i = 1; i + 1 < count; ++i) {
-                corners.push_back(start);
-                corners.push_back(start + i);
-                corners.push_back(start + i + 1);
+                *out++ = start;
+                *out++ = start + i;
+                *out++ = start + i + 1;
             }
             continue;
         }
         local.clear();
         triangulator.triangulateInto(soup.points, std::span{soup.cornerPoint}.subspan(start, count), false, local);
         BUMPVIEW_ASSERT(local.size() == 3 * (count - 2), "geometry::assembleSoup(): a polygon gave a wrong triangle count");
-        for (std::uint32_t i : local) corners.push_back(start + i);
+        for (std::uint32_t i : local) *out++ = start + i;
     }
     return corners;
 }
@@ -168,9 +169,6 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
     std::vector<std::uint32_t> vertexOfPoint(soup.points.size(), kNone);
     std::vector<std::uint32_t> vertexPoint;
     vertexPoint.reserve(soup.points.size());
-    // Output arrays are appended to as they are made, never zero-filled first.
-    std::vector<glm::vec3> positions;
-    reserveForWriting(positions, soup.points.size());
     for (std::size_t f = 0; f < faceCount; ++f) {
         if (soup.faceStart[f + 1] - soup.faceStart[f] < 3) continue;
         for (std::uint32_t c = soup.faceStart[f]; c < soup.faceStart[f + 1]; ++c) {
@@ -178,7 +176,6 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
             if (vertexOfPoint[p] != kNone) continue;
             vertexOfPoint[p] = static_cast<std::uint32_t>(vertexPoint.size());
             vertexPoint.push_back(p);
-            positions.push_back(soup.points[p]);
         }
     }
     const std::size_t vertexCount = vertexPoint.size();
@@ -187,17 +184,19 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
     const std::size_t parts = partCount(cornerCount);
     std::vector<glm::vec3> normals;
     if (output.normals) {
+        resizeForWriting(normals, vertexCount);
         std::atomic<bool> lacking{false};
         if (explicitNormals) {
-            reserveForWriting(normals, vertexCount);
-            for (const std::uint32_t p : vertexPoint) {
-                const glm::vec3 n = p < soup.normals.size() ? soup.normals[p] : glm::vec3{0.0f};
-                normals.push_back(isFinite(n) ? normalizeOr(n, glm::vec3{0.0f}) : glm::vec3{0.0f});
-                // A missing normal falls back to the corner's face normal: not per point.
-                if (normals.back() == glm::vec3{0.0f}) lacking = true;
-            }
+            parallelRanges(vertexCount, parts, [&](std::size_t, std::size_t begin, std::size_t end) {
+                for (std::size_t v = begin; v < end; ++v) {
+                    const std::uint32_t p = vertexPoint[v];
+                    const glm::vec3 n = p < soup.normals.size() ? soup.normals[p] : glm::vec3{0.0f};
+                    normals[v] = isFinite(n) ? normalizeOr(n, glm::vec3{0.0f}) : glm::vec3{0.0f};
+                    // A missing normal falls back to the corner's face normal: not per point.
+                    if (normals[v] == glm::vec3{0.0f}) lacking = true;
+                }
+            });
         } else {
-            resizeForWriting(normals, vertexCount);  // sums, so zeros first
             const float orientation = soup.ccw ? 1.0f : -1.0f;
             const std::span<const glm::vec3> points{soup.points};
             // Every thread visits the faces in order and adds to the vertices it owns, so each
@@ -236,21 +235,32 @@ bool assemblePerPointInto(const PolygonSoup& soup, const SoupOutput& output, Nor
     for (std::size_t v = 0; v < vertexCount && withTangents; ++v)
         withTangents = vertexPoint[v] < soup.tangents.size() && isFinite(soup.tangents[vertexPoint[v]]);
 
-    mesh.positions = std::move(positions);
+    resizeForWriting(mesh.positions, vertexCount);
     mesh.normals = std::move(normals);
     mesh.texCoords.assign(setCount, {});
+    for (std::vector<glm::vec2>& out : mesh.texCoords) resizeForWriting(out, vertexCount);
+    std::vector<std::uint8_t> missingInSet(setCount * parts, 0);  // per set and part
+    parallelRanges(vertexCount, parts, [&](std::size_t part, std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) mesh.positions[v] = soup.points[vertexPoint[v]];
+        for (std::size_t s = 0; s < setCount; ++s) {
+            const std::span<const glm::vec2> values = soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values;
+            std::vector<glm::vec2>& out = mesh.texCoords[s];
+            bool missing = false;
+            for (std::size_t v = begin; v < end; ++v) {
+                const std::uint32_t p = vertexPoint[v];
+                const bool valid = p < values.size() && isFinite(values[p]);
+                out[v] = valid ? values[p] : glm::vec2{0.0f};
+                missing |= !valid;
+            }
+            missingInSet[s * parts + part] = missing;
+        }
+    });
     std::vector<std::size_t> missingTexCoords(setCount, 0);
     for (std::size_t s = 0; s < setCount; ++s) {
-        const std::span<const glm::vec2> values = soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values;
-        std::vector<glm::vec2>& out = mesh.texCoords[s];
-        reserveForWriting(out, vertexCount);
-        bool missing = false;
-        for (const std::uint32_t p : vertexPoint) {
-            const bool valid = p < values.size() && isFinite(values[p]);
-            out.push_back(valid ? values[p] : glm::vec2{0.0f});
-            missing |= !valid;
-        }
-        if (missing) missingTexCoords[s] = cornersWithoutValue(soup, cornerCount, values);
+        const auto first = missingInSet.begin() + static_cast<std::ptrdiff_t>(s * parts);
+        if (std::find(first, first + static_cast<std::ptrdiff_t>(parts), std::uint8_t{1}) != first + static_cast<std::ptrdiff_t>(parts))
+            missingTexCoords[s] = cornersWithoutValue(soup, cornerCount,
+                                                      soup.texCoordSets[std::min(s, soup.texCoordSets.size() - 1)].values);
     }
     std::size_t missingColors = 0;
     if (withColors) {
