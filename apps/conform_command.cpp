@@ -65,8 +65,10 @@ void addConformCommand(CLI::App& app) {
         if (!options->report.empty()) run.imageDir = std::filesystem::path(options->report) / conform::kReportImageFolder;
 
         std::vector<std::filesystem::path> paths(options->paths.begin(), options->paths.end());
-        const std::vector<conform::WorldFile> worlds = conform::findWorlds(paths, diagnostics);
-        if (diagnostics.hasErrors()) {
+        core::DiagnosticList found;  // unlocated: each message names its path
+        const std::vector<conform::WorldFile> worlds = conform::findWorlds(paths, found);
+        const bool badPaths = printUnlocatedDiagnostics("conform", found) != 0;
+        if (badPaths || diagnostics.hasErrors()) {
             flushDiagnostics(diagnostics, sources);
             throw CLI::RuntimeError(2);
         }

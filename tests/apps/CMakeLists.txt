@@ -27,3 +27,7 @@ set_tests_properties(bumpview_check_folder PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME bumpview_check_empty_folder COMMAND bumpview check ${PROJECT_SOURCE_DIR}/worlds/textures)
 set_tests_properties(bumpview_check_empty_folder PROPERTIES PASS_REGULAR_EXPRESSION
   "^bumpview check: error: no world files \\(\\.wrl, \\.x3dv, \\.x3d, gzipped too\\) under '[^']*worlds/textures'\n$")
+# A path that does not exist is named in a `bumpview conform: error:` line (it was "<unknown>: error: ...").
+add_test(NAME bumpview_conform_missing_path COMMAND bumpview conform ${PROJECT_SOURCE_DIR}/no_such_world.wrl)
+set_tests_properties(bumpview_conform_missing_path PROPERTIES PASS_REGULAR_EXPRESSION
+  "^bumpview conform: error: path '[^']*no_such_world\\.wrl' does not exist\n$")
