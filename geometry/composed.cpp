@@ -14,9 +14,8 @@ namespace {
 /// Checks faces' point indices and remembers the first problem of each kind.
 class FaceChecker {
 public:
-    FaceChecker(const BuildContext& context, std::span<const glm::vec3> points, const std::vector<bool>& valid,
-                std::string indexField)
-        : context_{context}, points_{points}, valid_{valid}, indexField_{std::move(indexField)} {}
+    FaceChecker(const BuildContext& context, const Points& points, std::string indexField)
+        : context_{context}, points_{points}, indexField_{std::move(indexField)} {}
 
     /// True when the face can be used. `positions[k]` is where corner k came from
     /// in the index field (for messages).
@@ -27,14 +26,14 @@ public:
         }
         for (std::size_t k = 0; k < corners.size(); ++k) {
             const std::int32_t i = corners[k];
-            if (i < 0 || static_cast<std::size_t>(i) >= points_.size()) {
+            if (i < 0 || static_cast<std::size_t>(i) >= points_.values.size()) {
                 if (outOfRange_++ == 0) {
                     outOfRangeValue_ = i;
                     outOfRangePosition_ = firstPosition + k;
                 }
                 return false;
             }
-            if (!valid_.empty() && !valid_[static_cast<std::size_t>(i)]) {
+            if (!points_.isValid(static_cast<std::size_t>(i))) {
                 ++nonFinite_;
                 return false;
             }
@@ -50,7 +49,7 @@ public:
         if (outOfRange_ > 0)
             context_.warning("'" + indexField_ + "' value " + std::to_string(outOfRangeValue_) + " at position " +
                              std::to_string(outOfRangePosition_) + " is out of range: the 'coord' node has " +
-                             std::to_string(points_.size()) + " points; " + std::to_string(outOfRange_) +
+                             std::to_string(points_.values.size()) + " points; " + std::to_string(outOfRange_) +
                              " face" + (outOfRange_ == 1 ? "" : "s") + " skipped");
         if (nonFinite_ > 0)
             context_.warning(std::to_string(nonFinite_) + " face" + (nonFinite_ == 1 ? " uses" : "s use") +
@@ -59,8 +58,7 @@ public:
 
 private:
     const BuildContext& context_;
-    std::span<const glm::vec3> points_;
-    const std::vector<bool>& valid_;
+    const Points& points_;
     std::string indexField_;
     std::size_t tooFew_ = 0, tooFewExample_ = 0;
     std::size_t outOfRange_ = 0, outOfRangePosition_ = 0;
@@ -145,7 +143,7 @@ MeshData buildIndexedFaceSet(const BuildContext& context) {
     if (indexedTexCoords) soup.cornerTexCoord.reserve(coordIndex.size());
 
     const bool cornerLists = ((a.normals || a.tangents) && !normalsByPoint) || (a.colors && !colorsByPoint) || indexedTexCoords;
-    FaceChecker checker{context, soup.points, points.valid, "coordIndex"};
+    FaceChecker checker{context, points, "coordIndex"};
     std::size_t face = 0;
     for (std::size_t start = 0; start < coordIndex.size();) {
         std::size_t end = start;
@@ -206,7 +204,7 @@ MeshData buildComposedSet(const BuildContext& context) {
     std::span<const std::int32_t> vertices = indexed ? std::span<const std::int32_t>{index} : storage;
     soup.reserveCorners(vertices.size());
 
-    FaceChecker checker{context, soup.points, points.valid, indexed ? "index" : "coord"};
+    FaceChecker checker{context, points, indexed ? "index" : "coord"};
     std::size_t face = 0;
     std::int32_t corners[3];
     auto addFace = [&](std::span<const std::int32_t> polygon, std::size_t position) {
