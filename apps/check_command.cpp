@@ -37,6 +37,7 @@ void addCheckCommand(CLI::App& app) {
         const renderer::BumpMethod method = parseMethodOption(options->method, false);
         // One headless context for every file, made when the first file is prepared.
         std::unique_ptr<platform::OsMesaContext> context;
+        renderer::GlInfo info;
         bool errors = false;
         std::vector<std::string> files;
         for (const std::string& path : options->files) {
@@ -59,7 +60,6 @@ void addCheckCommand(CLI::App& app) {
                 // What `bumpview render` would report: the scene stage, every geometry, every
                 // texture and program the world needs (spec/conformance.md is the picture's check).
                 const scene::WorldView world = scene::buildWorldView(*scene, diagnostics);
-                renderer::GlInfo info;
                 if (!context) context = headlessContext("check", 1, 1, info);
                 renderer::RendererOptions rendererOptions;
                 rendererOptions.method = method;
