@@ -33,6 +33,7 @@ void addConformCommand(CLI::App& app) {
         std::vector<std::string> methods;
         std::string report;
         std::string junit;
+        int positionTolerance = conform::Thresholds{}.positionTolerance;
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
@@ -46,8 +47,13 @@ void addConformCommand(CLI::App& app) {
         ->expected(1, -1);
     command->add_option("--report", options->report, "folder to write index.html and its images into");
     command->add_option("--junit", options->junit, "JUnit XML file to write");
+    command->add_option("--position-tolerance", options->positionTolerance,
+                        "pixels a colour may be shifted before it counts as differing (0: pixel by pixel)")
+        ->check(CLI::Range(0, 8))
+        ->capture_default_str();
     command->callback([options] {
         conform::RunOptions run;
+        run.thresholds.positionTolerance = options->positionTolerance;
         if (!options->size.empty()) parseSizeOption(options->size, run.width, run.height);
         for (const std::string& name : options->methods) {
             run.methods.push_back(parseMethodOption(name, false));

@@ -18,6 +18,8 @@ struct Thresholds {
     double maxShare = 0.10;
     /// Delta E*ab above which a pixel counts as differing for maxShare.
     double deltaE = 10.0;
+    /// Position deviation, in pixels, forgiven when counting the pixels above deltaE (imaging::CompareOptions).
+    int positionTolerance = 1;
 };
 
 /// What the expectations file says about one world (and method).

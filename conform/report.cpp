@@ -166,7 +166,8 @@ bool writeHtmlReport(const RunSummary& summary, const std::filesystem::path& out
         out << "<td>";
         if (r.metrics)
             out << "SSIM " << fixed(r.metrics->ssim, 4) << " (min " << fixed(r.thresholds.minSsim, 3) << ")<br>"
-                << "share &Delta;E&gt;" << fixed(r.thresholds.deltaE, 1) << ": " << fixed(r.metrics->shareAboveDeltaE, 4)
+                << "share &Delta;E&gt;" << fixed(r.thresholds.deltaE, 1) << " (&plusmn;" << r.thresholds.positionTolerance
+                << " px): " << fixed(r.metrics->shareAboveDeltaE, 4)
                 << " (max " << fixed(r.thresholds.maxShare, 3) << ")<br>mean &Delta;E " << fixed(r.metrics->meanDeltaE, 2)
                 << "<br>RMSE " << fixed(r.metrics->rmse, 4) << "<br>";
         out << r.width << "x" << r.height;

@@ -192,6 +192,7 @@ void runOne(WorldResult& result, const RunOptions& options, Gl& gl, std::size_t 
     if (reference) {
         imaging::CompareOptions compareOptions;
         compareOptions.deltaEThreshold = result.thresholds.deltaE;
+        compareOptions.positionTolerance = result.thresholds.positionTolerance;
         comparison = imaging::compare(imaging::fitToSize(*reference, result.width, result.height), render,
                                       compareOptions);
         result.metrics = Metrics{comparison->ssim, comparison->shareAboveThreshold, comparison->meanDeltaE,

@@ -57,6 +57,22 @@ std::array<double, 3> lab(const std::array<double, 3>& rgb) {
     return {116.0 * f(y) - 16.0, 500.0 * (f(x) - f(y)), 200.0 * (f(y) - f(z))};
 }
 
+double deltaE76(const std::array<double, 3>& labA, const std::array<double, 3>& labB) {
+    return std::sqrt((labA[0] - labB[0]) * (labA[0] - labB[0]) + (labA[1] - labB[1]) * (labA[1] - labB[1]) +
+                     (labA[2] - labB[2]) * (labA[2] - labB[2]));
+}
+
+// Whether `colour` is within `threshold` of a pixel of `plane` at most `radius` pixels from (x, y).
+bool matchesNear(const std::array<double, 3>& colour, const std::vector<std::array<double, 3>>& plane, int width,
+                 int height, int x, int y, int radius, double threshold) {
+    for (int v = std::max(0, y - radius); v <= std::min(height - 1, y + radius); ++v)
+        for (int u = std::max(0, x - radius); u <= std::min(width - 1, x + radius); ++u)
+            if (deltaE76(colour, plane[static_cast<std::size_t>(v) * static_cast<std::size_t>(width) +
+                                       static_cast<std::size_t>(u)]) <= threshold)
+                return true;
+    return false;
+}
+
 std::vector<double> blurGaussian(const std::vector<double>& plane, int width, int height) {
     constexpr int kRadius = 5;
     constexpr double kSigma = 1.5;
@@ -160,6 +176,7 @@ CompareResult compare(const Image& a, const Image& bOriginal, const CompareOptio
     const LinearRgb linearB = linearRgb(b);
     const std::size_t count = linearA.pixels.size();
     std::vector<double> lumaA(count), lumaB(count);
+    std::vector<std::array<double, 3>> labA(count), labB(count);
     CompareResult result;
     result.heatMap = Image{a.width(), a.height(), 3, ColorEncoding::Srgb};
     double squared = 0.0;
@@ -177,17 +194,24 @@ CompareResult compare(const Image& a, const Image& bOriginal, const CompareOptio
         }
         lumaA[i] = 0.2126 * encodedA[0] + 0.7152 * encodedA[1] + 0.0722 * encodedA[2];
         lumaB[i] = 0.2126 * encodedB[0] + 0.7152 * encodedB[1] + 0.0722 * encodedB[2];
-        const std::array<double, 3> labA = lab(pa);
-        const std::array<double, 3> labB = lab(pb);
-        const double deltaE = std::sqrt((labA[0] - labB[0]) * (labA[0] - labB[0]) +
-                                        (labA[1] - labB[1]) * (labA[1] - labB[1]) +
-                                        (labA[2] - labB[2]) * (labA[2] - labB[2]));
+        labA[i] = lab(pa);
+        labB[i] = lab(pb);
+        const double deltaE = deltaE76(labA[i], labB[i]);
         deltaESum += deltaE;
-        if (deltaE > options.deltaEThreshold) ++above;
         const std::array<float, 3> heat = heatColor(deltaE / options.heatMapMaxDeltaE);
         const int x = static_cast<int>(i % static_cast<std::size_t>(a.width()));
         const int y = static_cast<int>(i / static_cast<std::size_t>(a.width()));
         for (int c = 0; c < 3; ++c) result.heatMap.at(x, y, c) = heat[static_cast<std::size_t>(c)];
+    }
+    // Each direction forgives a shift of up to the tolerance: a's colour found near p in b, and b's near p in a.
+    const int radius = std::max(0, options.positionTolerance);
+    for (std::size_t i = 0; i < count; ++i) {
+        if (deltaE76(labA[i], labB[i]) <= options.deltaEThreshold) continue;
+        const int x = static_cast<int>(i % static_cast<std::size_t>(a.width()));
+        const int y = static_cast<int>(i / static_cast<std::size_t>(a.width()));
+        if (!matchesNear(labA[i], labB, a.width(), a.height(), x, y, radius, options.deltaEThreshold) ||
+            !matchesNear(labB[i], labA, a.width(), a.height(), x, y, radius, options.deltaEThreshold))
+            ++above;
     }
     result.rmse = std::sqrt(squared / static_cast<double>(3 * count));
     result.meanDeltaE = deltaESum / static_cast<double>(count);

@@ -7,6 +7,10 @@ namespace bumpview::imaging {
 struct CompareOptions {
     /// A pixel "differs" when its CIE76 colour difference (Delta E*ab) exceeds this; 2.3 is about one just-noticeable difference.
     double deltaEThreshold = 2.3;
+    /// Position deviation, in pixels, that shareAboveThreshold forgives (Chebyshev distance; 0 = pixel by
+    /// pixel): a pixel counts only when a's colour there matches no colour of b within this distance, or
+    /// b's matches none of a's (spec/imaging.md, "Comparing images").
+    int positionTolerance = 0;
     /// Delta E shown as full white in the heat map.
     double heatMapMaxDeltaE = 20.0;
 };
@@ -17,7 +21,7 @@ struct CompareResult {
     double rmse = 0.0;               ///< root mean square error of linear RGB, over all pixels and the 3 channels
     double maxAbsDifference = 0.0;   ///< largest |a - b| of a stored (sRGB-encoded) RGB value, in [0, 1]
     double meanDeltaE = 0.0;         ///< mean CIE76 Delta E*ab
-    double shareAboveThreshold = 0.0;///< share of pixels whose Delta E exceeds deltaEThreshold, in [0, 1]
+    double shareAboveThreshold = 0.0;///< share of pixels whose Delta E exceeds deltaEThreshold (after positionTolerance), in [0, 1]
     Image heatMap;                   ///< a's size, RGB: black (equal) -> blue -> red -> yellow -> white (heatMapMaxDeltaE)
 };
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 
 #include <gtest/gtest.h>
 
@@ -130,6 +131,49 @@ TEST(Compare, GreyAndRgbOfTheSameValuesMatch) {
     const CompareResult result = compare(grey, rgb);
     EXPECT_EQ(result.rmse, 0.0);
     EXPECT_EQ(result.meanDeltaE, 0.0);
+}
+
+// A black image with white vertical lines, one pixel wide, at the given columns.
+Image lines(int size, std::initializer_list<int> columns) {
+    Image image = uniform(size, 0.0f, ColorEncoding::Srgb);
+    for (int x : columns)
+        for (int y = 0; y < size; ++y)
+            for (int c = 0; c < 3; ++c) image.at(x, y, c) = 1.0f;
+    return image;
+}
+
+CompareOptions withTolerance(int pixels) {
+    CompareOptions options;
+    options.deltaEThreshold = 10.0;
+    options.positionTolerance = pixels;
+    return options;
+}
+
+TEST(Compare, PositionToleranceForgivesAShiftUpToItsSize) {
+    const Image a = lines(20, {5, 12});
+    const Image shifted = lines(20, {6, 11});
+    // Pixel by pixel, the four columns the lines left or reached differ.
+    EXPECT_NEAR(compare(a, shifted, withTolerance(0)).shareAboveThreshold, 4.0 / 20.0, 1e-12);
+    EXPECT_EQ(compare(a, shifted, withTolerance(1)).shareAboveThreshold, 0.0);
+    const Image farther = lines(20, {7, 10});
+    EXPECT_NEAR(compare(a, farther, withTolerance(1)).shareAboveThreshold, 4.0 / 20.0, 1e-12);
+    EXPECT_EQ(compare(a, farther, withTolerance(2)).shareAboveThreshold, 0.0);
+    // The tolerance changes only the share: the per-pixel metrics and the heat map stay pixel by pixel.
+    EXPECT_EQ(compare(a, shifted, withTolerance(1)).meanDeltaE, compare(a, shifted, withTolerance(0)).meanDeltaE);
+    EXPECT_GT(compare(a, shifted, withTolerance(1)).heatMap.at(5, 3, 0), 0.0f);
+}
+
+TEST(Compare, PositionToleranceStillCountsWhatIsMissingOrAdded) {
+    // A one-pixel line missing from b: b's black is found next to the line in a, but a's white is not
+    // found anywhere near in b, so the line's pixels count in both orders of the arguments.
+    const Image a = lines(20, {5, 12});
+    const Image missing = lines(20, {5});
+    EXPECT_NEAR(compare(a, missing, withTolerance(1)).shareAboveThreshold, 1.0 / 20.0, 1e-12);
+    EXPECT_NEAR(compare(missing, a, withTolerance(1)).shareAboveThreshold, 1.0 / 20.0, 1e-12);
+    // A wrong colour is not a shift: every pixel of it counts.
+    Image red = a;
+    for (int y = 0; y < 20; ++y) red.at(12, y, 1) = red.at(12, y, 2) = 0.0f;
+    EXPECT_NEAR(compare(a, red, withTolerance(1)).shareAboveThreshold, 1.0 / 20.0, 1e-12);
 }
 
 TEST(Compare, DeltaEOfBlackAgainstWhiteIsOneHundred) {
