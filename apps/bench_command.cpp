@@ -17,6 +17,9 @@ void addBenchCommand(CLI::App& app) {
     CLI::App* tradeoff = command->add_subcommand(
         "tradeoff", "Accuracy against ground truth and cost of every bump technique; writes tradeoff.csv/.md/.png");
     tradeoff->add_flag("--quick", options->quick, "a smaller sweep that finishes in under 3 minutes on 2 cores");
+    tradeoff->add_option("--size", options->size,
+                         "frame width and height in pixels (default 192, 96 with --quick); smaller frames minify the maps")
+        ->check(CLI::Range(16, 1024));
     tradeoff->add_option("--out", *output, "directory for tradeoff.csv, tradeoff.md and tradeoff.png")
         ->capture_default_str();
     tradeoff->callback([options, output] {

@@ -623,7 +623,7 @@ bool writeMarkdown(const std::vector<Row>& rows, const std::vector<std::string>&
 
 bool runTradeoff(const TradeoffOptions& options, std::ostream& log) {
     const auto runStart = Clock::now();
-    const int size = options.quick ? 96 : 192;
+    const int size = options.size > 0 ? options.size : (options.quick ? 96 : 192);
     const int timedFrames = options.quick ? 3 : 7;
     const std::vector<double> angles = options.quick ? std::vector<double>{0, 45, 80, 89}
                                                      : std::vector<double>{0, 20, 40, 60, 70, 80, 85, 89};

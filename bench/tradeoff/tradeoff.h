@@ -8,6 +8,7 @@ namespace bumpview::bench {
 /// What `bumpview bench tradeoff` runs (spec/tradeoff.md has the method and the metrics).
 struct TradeoffOptions {
     bool quick = false;              ///< Fewer angles, scales, steps and pixels: under 3 minutes on 2 cores.
+    int size = 0;                    ///< Frame width and height in pixels; 0: 192, or 96 with quick.
     std::filesystem::path outputDir; ///< Receives tradeoff.csv, tradeoff.md and tradeoff.png.
 };
 
