@@ -43,24 +43,6 @@ int reliefRefinements(float bracketTexels) {
 // smaller than that): no fetch resolves more there.
 float reliefLastT = 0.0;
 bool reliefNormalFromLastTexel = false;
-// The mip level every height fetch of the march (and the normal fetch) reads, fixed once per pixel: a bilinear read
-// of one level where textureGrad blends two on a minified surface (trilinear), half the
-// texels; level 0 on a magnified surface, which reads as before.
-float reliefLevel = 0.0;
-// The normal map's texel at `uv` in that level: one fetch.
-vec4 reliefFetchNormalTexel(vec2 uv) {
-    ++bumpTaps;
-    return textureLod(bumpNormalMap, uv, reliefLevel);
-}
-float reliefFetchHeight(vec2 uv) {
-#ifdef HAS_HEIGHT_MAP
-    ++bumpTaps;
-    return textureLod(bumpHeightMap, uv, reliefLevel).r;
-#else
-    bumpLastTexel = reliefFetchNormalTexel(uv);
-    return bumpLastTexel.a;
-#endif
-}
 // The false-position point of the bracket (above, g₀ > 0), (below, g₁ ≤ 0) on the ray:
 // exactly `below` when g₁ = 0.
 float reliefCrossing(float above, float aboveGap, float below, float belowGap) {
@@ -68,37 +50,22 @@ float reliefCrossing(float above, float aboveGap, float below, float belowGap) {
     return fraction >= 1.0 ? below : above + (below - above) * fraction;
 }
 vec2 bumpShiftedUV(BumpSurface s) {
-    bumpBeginFetches(s.uv);
+    // The march's level and footprint (bumpBeginMarch): every height fetch and the normal
+    // fetch read one mip level, and the shift counts in texels of a minified surface's level.
+    bumpBeginMarch(s.uv);
     vec3 v = s.viewTangent;
-#ifdef HAS_HEIGHT_MAP
-    vec2 texels = vec2(textureSize(bumpHeightMap, 0));
-#else
-    vec2 texels = vec2(textureSize(bumpNormalMap, 0));
-#endif
     vec2 shiftUV = -v.xy * bumpHeightScale / bumpClampedCosine(v);
-    // The shift in texels of a minified surface's mip level: where a pixel spans more than
-    // one level-0 texel in *both* screen directions, the fetches read a level blurred over
-    // that many texels and finer layers resolve nothing more. The shorter gradient (in
-    // level-0 texels) is taken, not GL's longer one (GL 4.6 §8.14.1), so a surface that is
-    // only foreshortened (a grazing view, minified along the shift) keeps its layers.
-    vec2 texelsDx = bumpUVdx * texels;
-    vec2 texelsDy = bumpUVdy * texels;
-    float footprint = min(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy));
-    float shiftLength = length(shiftUV * texels);
-    float shiftTexels = shiftLength / (footprint > 1.0 ? sqrt(footprint) : 1.0);
-    // GL's level of detail (the longer direction) rounded down: the finer of the two levels
-    // textureGrad would blend (level 0 when magnified, or for NaN derivatives).
-    float detail = 0.5 * log2(max(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy)));
-    reliefLevel = detail > 0.0 ? floor(detail) : 0.0;
-    // Half a texel of that level and half a pixel (along the shorter direction), in level-0 texels.
-    float reuseTexels = 0.5 * min(exp2(reliefLevel), sqrt(footprint));
+    float shiftLength = length(shiftUV * bumpMapTexels);
+    float shiftTexels = bumpShiftTexels(shiftUV);
+    // Half a texel of the march level and half a pixel (along the shorter direction), in level-0 texels.
+    float reuseTexels = 0.5 * min(exp2(bumpMarchLevel), sqrt(bumpFootprint2));
     int layers = bumpLayerCountAtMost(v.z, 8, 24, shiftTexels * 0.5);
     bool linear = layers > 1;
     // Every sample lies on the ray: depth fraction t, uv = entry + t·shiftUV, layer 1 − t,
     // gap g = layer − A. (above, aboveGap): the last sample above the surface (g > 0);
     // (below, belowGap): the first at or below it, once `bracketed`.
     float above = 0.0;
-    float aboveGap = 1.0 - reliefFetchHeight(s.uv);
+    float aboveGap = 1.0 - bumpFetchMarchHeight(s.uv);
     float below = 1.0;
     float belowGap = 0.0;
     bool bracketed = false;
@@ -107,7 +74,7 @@ vec2 bumpShiftedUV(BumpSurface s) {
     // where parallax's own guess from the entry is as close as the map resolves, and on a
     // minified surface, where a texel of the level is about a pixel (fewer refinements there).
     int steps = reliefRefinements(shiftTexels / float(layers)) +
-                (linear || footprint > 1.0 || !(shiftTexels * bumpLayerScale > 0.5) ? 0 : 1);
+                (linear || bumpMinified() || !(shiftTexels * bumpLayerScale > 0.5) ? 0 : 1);
     // One loop for the linear search and the refinements: llvmpipe runs a loop until every
     // pixel of its SIMD block is done, so one loop costs the block max(k + r) passes, two
     // loops max(k) + max(r). At most layers + 1 + RELIEF_REFINEMENTS passes.
@@ -118,7 +85,7 @@ vec2 bumpShiftedUV(BumpSurface s) {
         // the height of the last sample above; or the false-position step of the bracket.
         float t = searching ? float(i) / float(layers)
                             : (bracketed ? reliefCrossing(above, aboveGap, below, belowGap) : above + aboveGap);
-        float gap = (1.0 - t) - reliefFetchHeight(s.uv + t * shiftUV);
+        float gap = (1.0 - t) - bumpFetchMarchHeight(s.uv + t * shiftUV);
         reliefLastT = t;
         if (!searching) --steps;
         if (gap > 0.0) {
@@ -145,7 +112,7 @@ vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) {
     // block whose pixels all reuse their last texel (flat tops, small shifts) makes no normal
     // fetch. The fetch reads the march's level, as the reused texel does.
     vec4 texel = bumpLastTexel;
-    for (int i = reliefNormalFromLastTexel ? 1 : 0; i < 1; ++i) texel = reliefFetchNormalTexel(uv);
+    for (int i = reliefNormalFromLastTexel ? 1 : 0; i < 1; ++i) texel = bumpFetchMarchNormalTexel(uv);
     return bumpDecodedNormal(s, texel);
 #endif
 }

@@ -8,7 +8,9 @@
 // multiplies that light's diffuse and specular only, never ambient or other lights;
 // Castle halves the whole colour when light 0 is blocked (REFERENCE.md §2.6).
 // L.z ≤ 0: the light is below the polygon's plane, so the surface itself blocks it
-// (factor 0). Taps: the steep taps, plus at most m − 1 heights per lit light.
+// (factor 0). The light march reads the view march's mip level but keeps its m steps on a
+// minified surface (fewer lose shadow edges, spec/techniques.md). Taps: the steep taps, plus
+// at most m − 1 heights per lit light.
 #include "internal/height_technique.h"
 #include "internal/techniques.h"
 
@@ -20,7 +22,7 @@ constexpr std::string_view kFragmentHooks = R"glsl(
 float bumpHitHeight = 1.0;  // A at the uv the view march found
 
 vec2 bumpShiftedUV(BumpSurface s) {
-    bumpBeginFetches(s.uv);
+    bumpBeginMarch(s.uv);
     BumpHit hit = bumpMarchView(s, 10, 30);
     bumpHitHeight = hit.height;
     return hit.uv;
@@ -33,12 +35,13 @@ float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
     if (l.z <= 0.0) return 0.0;
     float rise = 1.0 - bumpHitHeight;
     if (!(rise > 0.0)) return 1.0;
+    vec2 shiftUV = l.xy * (bumpHeightScale * rise / bumpClampedCosine(l));
     int steps = bumpLayerCount(l.z, 8, 24);
     float stepHeight = rise / float(steps);
-    vec2 stepUV = l.xy * (bumpHeightScale * stepHeight / bumpClampedCosine(l));
+    vec2 stepUV = shiftUV / float(steps);
     for (int i = 1; i < BUMP_MAX_LAYERS; ++i) {
         if (i >= steps) break;
-        if (bumpFetchHeight(uv + float(i) * stepUV) > bumpHitHeight + float(i) * stepHeight) return 0.0;
+        if (bumpFetchMarchHeight(uv + float(i) * stepUV) > bumpHitHeight + float(i) * stepHeight) return 0.0;
     }
     return 1.0;
 }

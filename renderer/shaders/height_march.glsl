@@ -53,6 +53,56 @@ vec3 bumpDecodedNormal(BumpSurface s, vec4 texel) {
     return dot(n, n) > 1e-12 ? normalize(n) : s.normal;
 }
 
+// The level of detail of the layered marches (steep, steep-shadow, relief), fixed once per
+// pixel by bumpBeginMarch (spec/techniques.md "relief", "steep"): the pixel's footprint in
+// level-0 texels along its *shorter* screen direction (squared), the map's level-0 size, and
+// the one mip level every march fetch reads (GL's level of detail, from the longer
+// direction, rounded down: level 0 when magnified or for NaN derivatives).
+float bumpFootprint2 = 0.0;
+vec2 bumpMapTexels = vec2(1.0);
+float bumpMarchLevel = 0.0;
+
+void bumpBeginMarch(vec2 uv) {
+    bumpBeginFetches(uv);
+#ifdef HAS_HEIGHT_MAP
+    bumpMapTexels = vec2(textureSize(bumpHeightMap, 0));
+#else
+    bumpMapTexels = vec2(textureSize(bumpNormalMap, 0));
+#endif
+    vec2 texelsDx = bumpUVdx * bumpMapTexels;
+    vec2 texelsDy = bumpUVdy * bumpMapTexels;
+    bumpFootprint2 = min(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy));
+    float detail = 0.5 * log2(max(dot(texelsDx, texelsDx), dot(texelsDy, texelsDy)));
+    bumpMarchLevel = detail > 0.0 ? floor(detail) : 0.0;
+}
+
+// Whether a pixel spans more than one level-0 texel in both screen directions.
+bool bumpMinified() { return bumpFootprint2 > 1.0; }
+
+// A shift in uv units measured in texels of a minified surface's mip level: level-0 texels
+// divided by the footprint where it exceeds one texel (a level blurred over that many texels
+// resolves nothing finer), plain level-0 texels otherwise.
+float bumpShiftTexels(vec2 shiftUV) {
+    return length(shiftUV * bumpMapTexels) / (bumpMinified() ? sqrt(bumpFootprint2) : 1.0);
+}
+
+// The normal map's texel at `uv` in the march level: one fetch.
+vec4 bumpFetchMarchNormalTexel(vec2 uv) {
+    ++bumpTaps;
+    return textureLod(bumpNormalMap, uv, bumpMarchLevel);
+}
+
+// Height A(uv) in the march level, as bumpFetchHeight reads it otherwise (keeps the texel).
+float bumpFetchMarchHeight(vec2 uv) {
+#ifdef HAS_HEIGHT_MAP
+    ++bumpTaps;
+    return textureLod(bumpHeightMap, uv, bumpMarchLevel).r;
+#else
+    bumpLastTexel = bumpFetchMarchNormalTexel(uv);
+    return bumpLastTexel.a;
+#endif
+}
+
 // The normal map's texel at `uv`: one fetch.
 vec4 bumpFetchNormalTexel(vec2 uv) {
     ++bumpTaps;
@@ -109,20 +159,30 @@ struct BumpHit {
 // and uv_i is computed from the entry (no accumulated error).
 BumpHit bumpMarchDown(vec2 entryUV, vec2 stepUV, int layers) {
     int hit = 0;
-    float height = bumpFetchHeight(entryUV);
+    float height = bumpFetchMarchHeight(entryUV);
     for (int i = 0; i < BUMP_MAX_LAYERS; ++i) {
         if (hit >= layers || height >= 1.0 - float(hit) / float(layers)) break;
         ++hit;
-        height = bumpFetchHeight(entryUV + float(hit) * stepUV);
+        height = bumpFetchMarchHeight(entryUV + float(hit) * stepUV);
     }
     return BumpHit(entryUV + float(hit) * stepUV, height);
 }
 
+// Layers of a march along `shiftUV` whose tangent-space z is `cosine`: bumpLayerCount's, and
+// on a minified surface no more than the texels of the march level the shift crosses
+// (rounded up, at least 1); the cap does not scale with layerScale.
+int bumpMarchLayers(float cosine, int minLayers, int maxLayers, vec2 shiftUV) {
+    int layers = bumpLayerCount(cosine, minLayers, maxLayers);
+    float crossed = ceil(bumpShiftTexels(shiftUV));
+    return bumpMinified() && crossed < float(layers) ? max(int(crossed), 1) : layers;
+}
+
 // The view ray's march for the steep family: entry at the unshifted uv (the polygon
-// is the top, layer 1), step −s·V.xy / (max(V.z, 0.1)·layers), layers from V.z.
+// is the top, layer 1), step −s·V.xy / (max(V.z, 0.1)·layers), layers from V.z (and
+// the footprint). Call bumpBeginMarch first.
 BumpHit bumpMarchView(BumpSurface s, int minLayers, int maxLayers) {
     vec3 v = s.viewTangent;
-    int layers = bumpLayerCount(v.z, minLayers, maxLayers);
-    vec2 stepUV = -v.xy * bumpHeightScale / (bumpClampedCosine(v) * float(layers));
-    return bumpMarchDown(s.uv, stepUV, layers);
+    vec2 shiftUV = -v.xy * bumpHeightScale / bumpClampedCosine(v);
+    int layers = bumpMarchLayers(v.z, minLayers, maxLayers, shiftUV);
+    return bumpMarchDown(s.uv, shiftUV / float(layers), layers);
 }
