@@ -20,6 +20,7 @@ void addConvertCommand(CLI::App& app) {
         std::string input;
         std::string output;
         bool bake = false;
+        bool keepUrls = false;
         std::string method = "none";
     };
     auto options = std::make_shared<Options>();
@@ -32,6 +33,9 @@ void addConvertCommand(CLI::App& app) {
                       "replace every drawn geometry by the IndexedTriangleSet (lines: IndexedLineSet, points: PointSet) "
                       "with the normals, texture coordinates, tangents and colours the renderer builds for it; "
                       "needs an X3D output (.x3dv, .x3d)");
+    command->add_flag("--keep-urls", options->keepUrls,
+                      "write relative URLs as IN has them; by default, when OUT is in another folder, they are "
+                      "rewritten to name the same files from OUT's folder");
     std::string methods;
     for (renderer::BumpMethod m : renderer::allBumpMethods()) {
         if (!methods.empty()) methods += ", ";
@@ -70,7 +74,9 @@ void addConvertCommand(CLI::App& app) {
             std::cerr << "bumpview convert: '" << options->input << "' has errors; nothing written\n";
             throw CLI::RuntimeError(1);
         }
-        std::string text = parser::writeScene(*scene, encoding);
+        const parser::UrlRebase urls =
+            options->keepUrls ? parser::UrlRebase{} : parser::UrlRebase{sources, scene->url(), options->output};
+        std::string text = parser::writeScene(*scene, encoding, urls);
         if (gzip) text = parser::gzipCompress(text);
         std::ofstream out(options->output, std::ios::binary);
         out.write(text.data(), static_cast<std::streamsize>(text.size()));

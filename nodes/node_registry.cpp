@@ -39,6 +39,10 @@ NodeRegistry buildStandard() {
                                 FieldValue(std::in_place_index<static_cast<std::size_t>(FieldType::type)>, \
                                            type(defaultValue)),                                            \
                                 allowed, 0});
+#define BUMPVIEW_URL_FIELD(accessType, name)                                                              \
+    current->addField(FieldSpec{#name, FieldType::MFString, access::accessType,                          \
+                                FieldValue(std::in_place_index<static_cast<std::size_t>(FieldType::MFString)>), \
+                                "", 0, true});
 #define BUMPVIEW_END() \
     }();                   \
     current = nullptr;
@@ -46,6 +50,7 @@ NodeRegistry buildStandard() {
 #undef BUMPVIEW_ABSTRACT
 #undef BUMPVIEW_NODE
 #undef BUMPVIEW_FIELD
+#undef BUMPVIEW_URL_FIELD
 #undef BUMPVIEW_END
     return registry;
 }

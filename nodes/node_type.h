@@ -24,6 +24,9 @@ struct FieldSpec {
     /// field ("X3DMaterialNode"); empty accepts any node.
     std::string allowedTypes;
     std::uint16_t index = 0;  ///< Position in NodeType::fields().
+    /// An MFString of URLs ([URI] in ISO/IEC 19775-1), resolved relative to the file that
+    /// holds the node (texture, Inline, Anchor, Background *Url, Script, shader part …).
+    bool isUrl = false;
 };
 
 /// A node type: a standard X3D type, an extension (KambiAppearance), an abstract

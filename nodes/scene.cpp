@@ -8,6 +8,24 @@
 
 namespace bumpview::nodes {
 
+const Node* urlFieldOwner(const Node& node, std::size_t index) {
+    if (node.proto() != nullptr) return urlFieldOwner(*node.proto(), index);
+    return node.type().fields()[index].isUrl ? &node : nullptr;
+}
+
+const Node* urlFieldOwner(const ProtoDeclaration& proto, std::size_t index) {
+    const ProtoDeclaration* source = proto.external ? proto.resolved : &proto;
+    if (source == nullptr) return nullptr;
+    // An EXTERNPROTO's fields match the resolved PROTO's by name, as in expansion.
+    const int sourceIndex = source->type->fieldIndex(proto.type->fields()[index].name);
+    // Nested declarations are finite and acyclic (a body can only use PROTOs declared before
+    // it), so this recursion ends.
+    for (const ProtoDeclaration::IsLink& link : source->links)
+        if (static_cast<int>(link.protoField) == sourceIndex)
+            if (const Node* owner = urlFieldOwner(*link.node, link.nodeField)) return owner;
+    return nullptr;
+}
+
 Scene::~Scene() {
     for (auto block = blocks_.rbegin(); block != blocks_.rend(); ++block) {
         Node* nodes = std::launder(reinterpret_cast<Node*>(block->bytes.get()));

@@ -55,6 +55,16 @@ struct ProtoDeclaration {
     core::SourceLoc loc;
 };
 
+/// For a URL field (FieldSpec::isUrl) of `node`, the node whose file its relative URLs are
+/// resolved against: `node` itself, or for a field of a PROTO instance the body node that the
+/// field reaches through IS (through nested instances, and in the resolved PROTO of an
+/// EXTERNPROTO): the loader gives the value to that node's copy in the expansion, which keeps
+/// the body node's location. nullptr when the field holds no URLs.
+const Node* urlFieldOwner(const Node& node, std::size_t index);
+/// The same for field `index` of a PROTO or EXTERNPROTO interface (its default and the values
+/// of its instances). nullptr also for an EXTERNPROTO that no URL resolved.
+const Node* urlFieldOwner(const ProtoDeclaration& proto, std::size_t index);
+
 struct Import {
     std::string inlineDef;
     std::string exportedName;

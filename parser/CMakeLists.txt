@@ -9,6 +9,7 @@ add_library(bumpview_parser
   load.cpp
   mapped_file.cpp
   scene_builder.cpp
+  url_rebase.cpp
   value_parser.cpp
   xml_writer.cpp
   xml_reader.cpp

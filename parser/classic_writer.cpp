@@ -152,6 +152,7 @@ void writeMulti(std::string& out, const std::vector<T>& values, nodes::Encoding 
 // DEF/USE bookkeeping and IS links shared by the walk over one scope.
 struct ClassicWriter {
     nodes::Encoding encoding;
+    const UrlRebase& urls;
     std::string out;
     std::unordered_set<const Node*> written;
     std::unordered_set<const Node*> inProgress;
@@ -226,7 +227,8 @@ struct ClassicWriter {
             out += '\n';
             indentTo(indent + 2);
             out += std::string(fieldName(*node, spec)) + ' ';
-            writeValue(node->value(spec.index), indent + 2);
+            FieldValue rebased;
+            writeValue(urls.fieldValue(*node, spec.index, rebased), indent + 2);
             any = true;
         }
         if (any) {
@@ -272,14 +274,15 @@ struct ClassicWriter {
             const bool hasValue = spec.access == AccessType::InitializeOnly || spec.access == AccessType::InputOutput;
             if (!proto.external && hasValue) {
                 out += ' ';
-                writeValue(spec.defaultValue, indent + 2);
+                FieldValue rebased;
+                writeValue(urls.interfaceDefault(proto, spec.index, rebased), indent + 2);
             }
             out += '\n';
         }
         if (!fields.empty()) indentTo(indent);
         out += ']';
         if (proto.external) {
-            out += ' ' + formatFieldValue(FieldValue{proto.urls}, encoding, indent) + '\n';
+            out += ' ' + formatFieldValue(FieldValue{urls.externProtoUrls(proto)}, encoding, indent) + '\n';
             return;
         }
         out += " {\n";
@@ -385,16 +388,16 @@ std::string_view x3dFieldNameFromVrml2(std::string_view nodeType, std::string_vi
     return vrml2Name;
 }
 
-std::string writeClassic(const nodes::Scene& scene, nodes::Encoding encoding) {
+std::string writeClassic(const nodes::Scene& scene, nodes::Encoding encoding, const UrlRebase& urls) {
     BUMPVIEW_ASSERT(encoding == nodes::Encoding::Vrml2 || encoding == nodes::Encoding::X3dClassic,
                     "parser::writeClassic(): encoding must be Vrml2 or X3dClassic");
-    ClassicWriter writer{encoding, {}, {}, {}, {}};
+    ClassicWriter writer{encoding, urls, {}, {}, {}, {}};
     writer.writeScene(scene);
     return std::move(writer.out);
 }
 
-std::string writeScene(const nodes::Scene& scene, nodes::Encoding encoding) {
-    return encoding == nodes::Encoding::X3dXml ? writeXml(scene) : writeClassic(scene, encoding);
+std::string writeScene(const nodes::Scene& scene, nodes::Encoding encoding, const UrlRebase& urls) {
+    return encoding == nodes::Encoding::X3dXml ? writeXml(scene, urls) : writeClassic(scene, encoding, urls);
 }
 
 bool encodingForPath(std::string_view path, nodes::Encoding& encoding, bool& gzip) {

@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "nodes/scene.h"
+#include "parser/url_rebase.h"
 
 namespace bumpview::parser {
 
@@ -13,16 +14,17 @@ namespace bumpview::parser {
 /// ROUTEs; 2-space indentation, one field per line, fields in declaration
 /// order, only the fields the file set (Node::isSet), DEF on first occurrence
 /// and USE after, floats in their shortest round-trip form. PROTO instances
-/// and Inlines are written as themselves, never as their expansion.
+/// and Inlines are written as themselves, never as their expansion. `urls` rewrites relative
+/// URLs for a file written into another folder (the default keeps them).
 /// Expects: encoding is Vrml2 or X3dClassic.
-std::string writeClassic(const nodes::Scene& scene, nodes::Encoding encoding);
+std::string writeClassic(const nodes::Scene& scene, nodes::Encoding encoding, const UrlRebase& urls = {});
 
 /// Writes `scene` in the X3D XML encoding (ISO/IEC 19776-1), with the same
 /// canonical rules; containerField only where it differs from the node type's.
-std::string writeXml(const nodes::Scene& scene);
+std::string writeXml(const nodes::Scene& scene, const UrlRebase& urls = {});
 
 /// writeClassic or writeXml, by encoding.
-std::string writeScene(const nodes::Scene& scene, nodes::Encoding encoding);
+std::string writeScene(const nodes::Scene& scene, nodes::Encoding encoding, const UrlRebase& urls = {});
 
 /// The encoding a file name asks for: `.wrl` VRML 2.0, `.x3dv` X3D classic,
 /// `.x3d` X3D XML, each optionally followed by `.gz`; `.x3dz`/`.x3dvz` are the

@@ -50,6 +50,7 @@ std::vector<const Node*> childNodes(const FieldValue& value) {
 }
 
 struct XmlWriter {
+    const UrlRebase& urls;
     std::string out;
     std::unordered_set<const Node*> written;
     std::unordered_set<const Node*> inProgress;
@@ -120,7 +121,8 @@ struct XmlWriter {
         }
         for (const FieldSpec& spec : node.type().fields()) {
             if (!node.isSet(spec.index) || isLinked(spec.index)) continue;
-            const FieldValue& value = node.value(spec.index);
+            FieldValue rebased;
+            const FieldValue& value = urls.fieldValue(node, spec.index, rebased);
             if (instance) {
                 writeFieldValue(spec, value, indent + 2);
             } else if (isNodeField(spec.type)) {
@@ -159,7 +161,8 @@ struct XmlWriter {
     void writeProto(const ProtoDeclaration& proto, int indent) {
         if (proto.external) {
             const std::string open = "<ExternProtoDeclare" + attribute("name", proto.name) +
-                                     attribute("url", formatFieldValue(FieldValue{proto.urls}, nodes::Encoding::X3dXml));
+                                     attribute("url", formatFieldValue(FieldValue{urls.externProtoUrls(proto)},
+                                                                      nodes::Encoding::X3dXml));
             if (proto.type->fields().empty()) {
                 line(indent, open + "/>");
                 return;
@@ -172,7 +175,7 @@ struct XmlWriter {
         line(indent, "<ProtoDeclare" + attribute("name", proto.name) + '>');
         if (!proto.type->fields().empty()) {
             line(indent + 2, "<ProtoInterface>");
-            for (const FieldSpec& spec : proto.type->fields()) writeInterfaceField(spec, indent + 4);
+            for (const FieldSpec& spec : proto.type->fields()) writeInterfaceField(proto, spec, indent + 4);
             line(indent + 2, "</ProtoInterface>");
         }
         line(indent + 2, "<ProtoBody>");
@@ -203,15 +206,18 @@ struct XmlWriter {
                attribute("type", nodes::fieldTypeName(spec.type)) + attribute("name", spec.name);
     }
 
-    void writeInterfaceField(const FieldSpec& spec, int indent) {
+    void writeInterfaceField(const ProtoDeclaration& proto, const FieldSpec& spec, int indent) {
         const bool hasValue = spec.access == AccessType::InitializeOnly || spec.access == AccessType::InputOutput;
         if (!hasValue) {
             line(indent, "<field" + declaration(spec) + "/>");
             return;
         }
         if (!isNodeField(spec.type)) {
+            FieldValue rebased;
             line(indent, "<field" + declaration(spec) +
-                             attribute("value", formatFieldValue(spec.defaultValue, nodes::Encoding::X3dXml)) + "/>");
+                             attribute("value", formatFieldValue(urls.interfaceDefault(proto, spec.index, rebased),
+                                                                 nodes::Encoding::X3dXml)) +
+                             "/>");
             return;
         }
         const std::vector<const Node*> children = childNodes(spec.defaultValue);
@@ -272,8 +278,8 @@ struct XmlWriter {
 
 }  // namespace
 
-std::string writeXml(const nodes::Scene& scene) {
-    XmlWriter writer;
+std::string writeXml(const nodes::Scene& scene, const UrlRebase& urls) {
+    XmlWriter writer{urls, {}, {}, {}, {}, {}};
     writer.writeScene(scene);
     return std::move(writer.out);
 }
