@@ -31,3 +31,26 @@ set_tests_properties(bumpview_check_empty_folder PROPERTIES PASS_REGULAR_EXPRESS
 add_test(NAME bumpview_conform_missing_path COMMAND bumpview conform ${PROJECT_SOURCE_DIR}/no_such_world.wrl)
 set_tests_properties(bumpview_conform_missing_path PROPERTIES PASS_REGULAR_EXPRESSION
   "^bumpview conform: error: path '[^']*no_such_world\\.wrl' does not exist\n$")
+# `convert` into another folder rewrites relative URLs (spec/nodes.md, "Conversion"): the output
+# finds its textures, EXTERNPROTO files and Inlines, which `check` would report missing.
+set(convert_urls ${CMAKE_CURRENT_BINARY_DIR}/convert_urls)
+file(MAKE_DIRECTORY ${convert_urls})
+set(leaf_world ${BUMPVIEW_CORPUS_DIR}/cge-demo-models-pre-x3d4/bump_mapping/bump_mapping_leaf_test.wrl)
+set(prototype_world ${BUMPVIEW_CORPUS_DIR}/cge-demo-models/prototypes/relative_urls_test/base.x3dv)
+add_test(NAME bumpview_convert_urls_leaf COMMAND bumpview convert ${leaf_world} -o ${convert_urls}/leaf.x3d)
+add_test(NAME bumpview_convert_urls_prototypes COMMAND bumpview convert ${prototype_world} -o ${convert_urls}/base.x3dv)
+add_test(NAME bumpview_convert_urls_kept COMMAND bumpview convert --keep-urls ${leaf_world} -o ${convert_urls}/kept.x3dv)
+set_tests_properties(bumpview_convert_urls_leaf PROPERTIES FIXTURES_SETUP convert_urls_leaf)
+set_tests_properties(bumpview_convert_urls_prototypes PROPERTIES FIXTURES_SETUP convert_urls_prototypes)
+set_tests_properties(bumpview_convert_urls_kept PROPERTIES FIXTURES_SETUP convert_urls_kept)
+# The leaf world's one warning is its EXTERNPROTO KambiAppearance falling back to the built-in node.
+add_test(NAME bumpview_convert_urls_leaf_check COMMAND bumpview check ${convert_urls}/leaf.x3d)
+set_tests_properties(bumpview_convert_urls_leaf_check PROPERTIES FIXTURES_REQUIRED convert_urls_leaf
+  FAIL_REGULAR_EXPRESSION "cannot (load|open)|error")
+add_test(NAME bumpview_convert_urls_prototypes_check COMMAND bumpview check ${convert_urls}/base.x3dv)
+set_tests_properties(bumpview_convert_urls_prototypes_check PROPERTIES FIXTURES_REQUIRED convert_urls_prototypes
+  FAIL_REGULAR_EXPRESSION "warning|error")
+# --keep-urls writes them as read: from the other folder the textures are missing.
+add_test(NAME bumpview_convert_urls_kept_check COMMAND bumpview check ${convert_urls}/kept.x3dv)
+set_tests_properties(bumpview_convert_urls_kept_check PROPERTIES FIXTURES_REQUIRED convert_urls_kept
+  PASS_REGULAR_EXPRESSION "kept\\.x3dv:[0-9]+:[0-9]+: warning: cannot load any url of 'ImageTexture', the shape is drawn untextured; cannot read image '[^']*/convert_urls/\\.\\./textures/leaf\\.png'")

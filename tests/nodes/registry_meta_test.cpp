@@ -133,6 +133,29 @@ TEST(NodeRegistryMeta, AllowedTypesAcceptSomeConcreteType) {
     }
 }
 
+// URL fields (BUMPVIEW_URL_FIELD) are what the loader resolves and `convert` rebases: each is an
+// MFString named url or *Url, every X3DUrlObject has one, and no such MFString lacks the flag.
+TEST(NodeRegistryMeta, UrlFieldsAreMFStringsNamedUrlOnEveryUrlObject) {
+    std::set<std::string> urlFields;
+    for (const auto& type : NodeRegistry::standard().types()) {
+        SCOPED_TRACE(type->name());
+        for (const FieldSpec& f : type->fields()) {
+            SCOPED_TRACE(f.name);
+            const bool named = f.name == "url" || f.name.ends_with("Url");
+            EXPECT_EQ(f.isUrl, named && f.type == FieldType::MFString);
+            if (f.isUrl && !type->isAbstract()) urlFields.insert(type->name() + '.' + f.name);
+        }
+        if (type->isAbstract() || !type->isA("X3DUrlObject")) continue;
+        const FieldSpec* url = type->findField("url");
+        ASSERT_NE(url, nullptr);
+        EXPECT_TRUE(url->isUrl);
+    }
+    for (const char* expected : {"ImageTexture.url", "MovieTexture.url", "ImageTexture3D.url", "ImageCubeMapTexture.url",
+                                 "AudioClip.url", "Inline.url", "Anchor.url", "Script.url", "ShaderPart.url",
+                                 "ShaderProgram.url", "PackagedShader.url", "Background.frontUrl", "Background.topUrl"})
+        EXPECT_EQ(urlFields.count(expected), 1u) << expected;
+}
+
 TEST(NodeRegistryMeta, ContainerFieldsAreIdentifiers) {
     for (const auto& type : NodeRegistry::standard().types()) {
         if (type->isAbstract()) continue;
