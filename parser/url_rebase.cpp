@@ -16,7 +16,7 @@ std::filesystem::path realFolder(const std::string& file) {
     const std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
     std::error_code error;
     std::filesystem::path real = std::filesystem::weakly_canonical(folder, error);
-    return error ? folder.lexically_normal() : real;
+    return error ? folder : real;
 }
 
 }  // namespace
