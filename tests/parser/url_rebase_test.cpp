@@ -266,13 +266,15 @@ TEST(UrlRebaseCorpus, EveryWorldKeepsItsFilesFromAnotherFolder) {
     LoadOptions options;
     options.loadInlines = false;
     std::size_t relativeUrls = 0;
+    // The resolved URLs are normalised; the configured corpus folder may not be ("a/../shared/corpus").
+    const std::string corpus = fs::path{BUMPVIEW_CORPUS_DIR}.lexically_normal().string();
     for (const std::string& relative : bumpview::testing::corpusManifestPaths()) {
         const std::string path = std::string{BUMPVIEW_CORPUS_DIR} + '/' + relative;
         core::SourceManager sources;
         core::DiagnosticList original;
         const auto scene = loadFile(path, sources, original, options);
         const std::vector<std::string> before = resolvedUrlsOf(*scene, sources);
-        for (const std::string& url : before) relativeUrls += url.starts_with(BUMPVIEW_CORPUS_DIR) ? 1 : 0;
+        for (const std::string& url : before) relativeUrls += url.starts_with(corpus) ? 1 : 0;
         for (nodes::Encoding encoding : {nodes::Encoding::Vrml2, nodes::Encoding::X3dClassic, nodes::Encoding::X3dXml}) {
             SCOPED_TRACE(relative + " encoding " + std::to_string(static_cast<int>(encoding)));
             const fs::path out = outFolder / (encoding == nodes::Encoding::X3dXml ? "w.x3d" : "w.x3dv");
