@@ -2,6 +2,7 @@ add_library(bumpview_core
   assert.cpp
   diagnostics.cpp
   huge_pages.cpp
+  parallel.cpp
   shortest_decimal.cpp
   source_file.cpp
 )
@@ -9,4 +10,5 @@ add_library(bumpview::core ALIAS bumpview_core)
 target_include_directories(bumpview_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bumpview>)
-target_link_libraries(bumpview_core PRIVATE bumpview::warnings bumpview::fuzz_coverage)
+find_package(Threads REQUIRED)
+target_link_libraries(bumpview_core PRIVATE Threads::Threads bumpview::warnings bumpview::fuzz_coverage)

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "core/parallel.h"
 #include "parser/value_parser.h"
 
 namespace bumpview::parser {
@@ -23,7 +24,11 @@ bool is(std::string_view word, const char (&keyword)[N]) {
 class ClassicParser {
 public:
     ClassicParser(Lexer& lexer, SceneBuilder& builder)
-        : lexer_{lexer}, builder_{builder}, sink_{builder.sink()}, values_{lexer, builder.sink(), ValueSyntax::Classic} {}
+        : lexer_{lexer}, builder_{builder}, sink_{builder.sink()}, values_{lexer, builder.sink(), ValueSyntax::Classic} {
+        const LoadOptions& options = builder.options();
+        values_.setParallel(options.parallelPieceBytes,
+                            options.valueThreads > 0 ? options.valueThreads : core::hardwareThreads());
+    }
 
     void parseScene() {
         while (!builder_.shouldStop() && !lexer_.atEnd()) {

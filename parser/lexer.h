@@ -116,6 +116,12 @@ public:
         }
     }
     static constexpr std::ptrdiff_t kReleaseStep = 4 << 20;
+    /// Gives back the mapped pages wholly inside [from, to), for text read outside the cursor
+    /// (big values parsed on several threads; safe to call from each).
+    void releaseBetween(const char* from, const char* to) const {
+        if (mapping_ != nullptr)
+            mapping_->releaseBetween(static_cast<std::size_t>(from - begin_), static_cast<std::size_t>(to - begin_));
+    }
     /// How describeToken() names the end of the text ("end of file" by default).
     void setEndDescription(const char* description) { endDescription_ = description; }
 

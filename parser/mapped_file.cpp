@@ -67,12 +67,13 @@ MappedFile::~MappedFile() {
     if (mapped()) ::munmap(const_cast<char*>(data_), size_);
 }
 
-void MappedFile::releaseBefore(std::size_t offset) const {
+void MappedFile::releaseBetween(std::size_t begin, std::size_t end) const {
     static const auto kPage = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
     if (!mapped()) return;
-    const std::size_t length = offset >= size_ ? size_ : offset / kPage * kPage;
+    const std::size_t first = (begin + kPage - 1) / kPage * kPage;
+    const std::size_t last = end >= size_ ? size_ : end / kPage * kPage;
     // A private, never-written file mapping: dropped pages are re-read from the file (madvise(2)).
-    if (length > 0) ::madvise(const_cast<char*>(data_), length, MADV_DONTNEED);
+    if (last > first) ::madvise(const_cast<char*>(data_) + first, last - first, MADV_DONTNEED);
 }
 
 }  // namespace bumpview::parser

@@ -30,7 +30,9 @@ public:
     /// Drops this process's resident pages of a mapping that lie wholly before `offset`, so a
     /// parsed file stops counting against memory; reading them again faults them back in from
     /// the file. Nothing happens for a file that was read.
-    void releaseBefore(std::size_t offset) const;
+    void releaseBefore(std::size_t offset) const { releaseBetween(0, offset); }
+    /// Same for the pages that lie wholly inside [begin, end); safe to call from several threads.
+    void releaseBetween(std::size_t begin, std::size_t end) const;
 
 private:
     struct BufferDeleter {

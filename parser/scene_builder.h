@@ -28,6 +28,7 @@ public:
 
     nodes::SceneHeader& header() { return library_ != nullptr ? libraryHeader_ : scene_.header(); }
     core::DiagnosticSink& sink() { return context_.sink; }
+    const LoadOptions& options() const { return context_.options; }
     /// True after a fatal problem (depth limit) or when the sink asks to stop.
     bool shouldStop() const { return stopped_ || context_.sink.shouldStop(); }
 

@@ -1,5 +1,7 @@
 #include "parser/value_parser.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -8,6 +10,7 @@
 
 #include "core/assert.h"
 #include "core/huge_pages.h"
+#include "core/parallel.h"
 #include "parser/decimal.h"
 
 namespace bumpview::parser {
@@ -60,7 +63,29 @@ const char* fastNumber(const char* p, const char* end, std::int32_t& out) {
 template <class T>
 constexpr bool kHasFastPath = std::is_same_v<T, std::int32_t> || std::is_same_v<T, float> ||
                               std::is_same_v<T, double> || kComponents<T> > 0 || std::is_same_v<T, nodes::SFColor> ||
-                              std::is_same_v<T, nodes::SFColorRGBA> || std::is_same_v<T, nodes::Rotation>;
+                              std::is_same_v<T, nodes::SFColorRGBA> || std::is_same_v<T, nodes::Rotation> ||
+                              std::is_same_v<T, nodes::SFTime>;
+
+// The numbers an element of a fast-path type is made of, in storage order: the element is
+// exactly kCount numbers of type Number (checked below), so pieces of numbers fill it by memcpy.
+template <class T>
+struct Numbers {
+    using Number = T;
+    static constexpr std::size_t kCount = 1;
+};
+template <glm::length_t L, class S>
+struct Numbers<glm::vec<L, S>> {
+    using Number = S;
+    static constexpr std::size_t kCount = L;
+};
+template <>
+struct Numbers<nodes::SFTime> : Numbers<double> {};
+template <>
+struct Numbers<nodes::SFColor> : Numbers<glm::vec3> {};
+template <>
+struct Numbers<nodes::SFColorRGBA> : Numbers<glm::vec4> {};
+template <>
+struct Numbers<nodes::Rotation> : Numbers<glm::vec4> {};
 
 // One whole element, with the separators before each component (comments are left to the
 // lexer: '#' fails the number).
@@ -76,13 +101,41 @@ const char* fastElement(const char* p, const char* end, T& out) {
     } else if constexpr (std::is_same_v<T, nodes::Rotation>) {
         p = fastElement(p, end, out.axis);
         return p != nullptr ? fastElement(p, end, out.angle) : nullptr;
+    } else if constexpr (std::is_same_v<T, nodes::SFTime>) {
+        return fastElement(p, end, out.seconds);
     } else {
         while (p < end && character::is(*p, character::kSpace)) ++p;
         return fastNumber(p, end, out);
     }
 }
 
+// The numbers in [p, end), which must hold nothing but numbers the fast path reads and
+// separators (no comment, no bracket), appended to `out`; false on anything else. Gives the
+// mapped text back behind itself as the serial cursor does (Lexer::releaseConsumed).
+template <class N>
+bool readNumbersInto(const char* p, const char* end, const Lexer& lexer, std::vector<N>& out) {
+    const char* released = p;
+    for (;;) {
+        while (p < end && character::is(*p, character::kSpace)) ++p;
+        if (p == end) return true;
+        N value{};
+        p = fastNumber(p, end, value);
+        if (p == nullptr) return false;
+        out.push_back(value);
+        if (p - released >= Lexer::kReleaseStep) {
+            lexer.releaseBetween(released, p);
+            released = p;
+        }
+    }
+}
+
 }  // namespace
+
+void ValueParser::setParallel(std::size_t minPieceBytes, std::size_t threads) {
+    BUMPVIEW_ASSERT(minPieceBytes > 0, "parser::ValueParser::setParallel(): pieces need at least one byte");
+    minPieceBytes_ = minPieceBytes;
+    threads_ = std::max<std::size_t>(threads, 1);
+}
 
 void ValueParser::expected(std::string_view what) {
     sink_.error(lexer_.loc(), "expected " + std::string{what} + " for field '" + std::string{fieldName_} + "' (" +
@@ -420,7 +473,7 @@ bool ValueParser::readMulti(std::vector<T>& out) {
         }
         out.push_back(std::move(value));
         lexer_.releaseConsumed();
-        if constexpr (std::is_arithmetic_v<T> || kComponents<T> > 0) {
+        if constexpr (std::is_same_v<T, bool> || kHasFastPath<T>) {
             // Reserve once from the density of the first values, so big arrays grow without copies.
             if (out.size() == 64) {
                 const char* here = lexer_.position();
@@ -429,10 +482,76 @@ bool ValueParser::readMulti(std::vector<T>& out) {
                 const auto perValue = static_cast<double>(here - first) / 64.0;
                 const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
                 out.reserve(64 + estimate + estimate / 32 + 16);
-                if constexpr (!std::is_same_v<T, bool>) core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+                if constexpr (!std::is_same_v<T, bool>) {
+                    core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+                    // The rest up to the ']' in pieces; when that fails the loop goes on from here.
+                    if (close != nullptr && readRestInParallel(here, last, perValue, out)) {
+                        lexer_.setPosition(last);
+                        lexer_.releaseConsumed();
+                    }
+                }
             }
         }
     }
+}
+
+// The pieces are cut at separators, so no number is split, and only read numbers the serial
+// fast path reads, with the same function: their concatenation is the serial result. A piece
+// that meets anything else (a comment, a word, a number only the general reader takes or
+// rejects) makes the whole rest go the serial way, which reports exactly what it always did.
+template <class T>
+bool ValueParser::readRestInParallel(const char* begin, const char* end, double bytesPerValue, std::vector<T>& out) {
+    using Number = typename Numbers<T>::Number;
+    constexpr std::size_t kCount = Numbers<T>::kCount;
+    static_assert(sizeof(T) == kCount * sizeof(Number) && std::is_trivially_copyable_v<T>);
+    const auto bytes = static_cast<std::size_t>(end - begin);
+    const std::size_t parts = std::min(threads_, bytes / minPieceBytes_);
+    if (parts < 2) return false;
+    std::vector<const char*> cuts(parts + 1, end);
+    cuts[0] = begin;
+    for (std::size_t part = 1; part < parts; ++part) {
+        const char* cut = std::max(begin + core::partBegin(bytes, parts, part), cuts[part - 1]);
+        while (cut < end && !character::is(*cut, character::kSpace)) ++cut;
+        cuts[part] = cut;
+    }
+    std::vector<std::vector<Number>> pieces(parts);
+    std::vector<char> ok(parts, 0);  // not vector<bool>: each thread writes its own element
+    const double bytesPerNumber = bytesPerValue / static_cast<double>(kCount);
+    core::parallelRanges(parts, parts, [&](std::size_t part, std::size_t, std::size_t) {
+        const auto pieceBytes = static_cast<double>(cuts[part + 1] - cuts[part]);
+        pieces[part].reserve(static_cast<std::size_t>(pieceBytes / bytesPerNumber * 1.03) + 16);
+        ok[part] = readNumbersInto(cuts[part], cuts[part + 1], lexer_, pieces[part]);
+    });
+    std::size_t numbers = 0;
+    for (const std::vector<Number>& piece : pieces) numbers += piece.size();
+    if (std::find(ok.begin(), ok.end(), 0) != ok.end() || numbers % kCount != 0) return false;
+    if (const std::size_t wanted = out.size() + numbers / kCount; out.capacity() < wanted) {
+        out.reserve(wanted);
+        core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+    }
+    // An element may straddle two pieces: its first numbers wait in `carry`. Each piece is freed
+    // once copied, so the field's values exist about once, plus the piece being copied.
+    std::array<Number, kCount> carry{};
+    std::size_t carried = 0;
+    for (std::vector<Number>& piece : pieces) {
+        std::size_t i = 0;
+        if (carried > 0) {
+            while (carried < kCount && i < piece.size()) carry[carried++] = piece[i++];
+            if (carried == kCount) {
+                T& value = out.emplace_back();
+                std::memcpy(static_cast<void*>(&value), carry.data(), sizeof(T));
+                carried = 0;
+            }
+        }
+        const std::size_t whole = (piece.size() - i) / kCount;
+        const std::size_t old = out.size();
+        out.resize(old + whole);
+        std::memcpy(static_cast<void*>(out.data() + old), piece.data() + i, whole * sizeof(T));
+        for (i += whole * kCount; i < piece.size(); ++i) carry[carried++] = piece[i];
+        std::vector<Number>{}.swap(piece);
+    }
+    ++parallelValues_;
+    return true;
 }
 
 template <std::size_t I>

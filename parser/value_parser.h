@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -30,6 +31,14 @@ public:
     /// Expects: type is neither SFNode nor MFNode.
     bool parse(nodes::FieldType type, std::string_view fieldName, nodes::FieldValue& out);
 
+    /// Lets classic numeric MF values of at least 2 x `minPieceBytes` be parsed in pieces on up
+    /// to `threads` threads (spec/limits.md, "Big numeric values"). The default is serial.
+    /// Expects: minPieceBytes > 0.
+    void setParallel(std::size_t minPieceBytes, std::size_t threads);
+    /// How many values were parsed in pieces so far (the others, and every value whose pieces
+    /// met anything but numbers and separators, went the serial way).
+    std::size_t parallelValueCount() const { return parallelValues_; }
+
     // Element readers, public for the unit tests. Each reports its own error.
     bool readFloat(float& out);
     bool readDouble(double& out);
@@ -47,6 +56,8 @@ private:
     bool readValue(T& out);
     template <class T>
     bool readMulti(std::vector<T>& out);
+    template <class T>
+    bool readRestInParallel(const char* begin, const char* end, double bytesPerValue, std::vector<T>& out);
     template <std::size_t I>
     bool parseAlternative(nodes::FieldValue& out);
     bool readImage(nodes::Image& out);
@@ -58,6 +69,9 @@ private:
     ValueSyntax syntax_;
     std::string_view fieldName_;
     nodes::FieldType fieldType_ = nodes::FieldType::SFBool;
+    std::size_t minPieceBytes_ = 1;
+    std::size_t threads_ = 1;
+    std::size_t parallelValues_ = 0;
 };
 
 }  // namespace bumpview::parser
