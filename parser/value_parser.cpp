@@ -36,6 +36,101 @@ template <> constexpr int kComponents<glm::dvec2> = 2;
 template <> constexpr int kComponents<glm::dvec3> = 3;
 template <> constexpr int kComponents<glm::dvec4> = 4;
 
+// What the general number readers make of the text, before anything is reported.
+enum class Conversion : std::uint8_t { Ok, NotANumber, OutOfRange, NonFinite };
+struct Converted {
+    Conversion status = Conversion::NotANumber;
+    const char* end = nullptr;  ///< Where the number ends (for Ok, OutOfRange and NonFinite).
+};
+
+bool hasNegativeExponent(const char* p, const char* end) {
+    const auto n = static_cast<std::size_t>(end - p);
+    return std::memchr(p, '-', n) != nullptr && (std::memchr(p, 'e', n) != nullptr || std::memchr(p, 'E', n) != nullptr);
+}
+
+Converted finish(const char* ptr, const char* end, std::errc ec, bool finite) {
+    if (ec == std::errc::invalid_argument || (ptr < end && !Lexer::isDelimiter(*ptr))) return {};
+    if (ec != std::errc{}) return {Conversion::OutOfRange, ptr};
+    return {finite ? Conversion::Ok : Conversion::NonFinite, ptr};
+}
+
+// std::from_chars with the rules of spec/limits.md (Numbers): an optional '+', and tiny values
+// kept (as 0 or a denormal) where from_chars reports underflow; only overflow is out of range.
+Converted convertReal(const char* p, const char* end, float& out) {
+    if (p < end && *p == '+') ++p;
+    auto [ptr, ec] = std::from_chars(p, end, out);
+    if (ec == std::errc::result_out_of_range) {
+        double wide = 0.0;
+        const auto [widePtr, wideEc] = std::from_chars(p, end, wide);
+        if (wideEc == std::errc{} && std::isfinite(wide) && std::fabs(wide) <= std::numeric_limits<float>::max()) {
+            out = static_cast<float>(wide);
+            ec = std::errc{};
+        } else if (wideEc == std::errc::result_out_of_range && hasNegativeExponent(p, widePtr)) {
+            out = 0.0f;  // an exponent below the double range, e.g. 1e-400
+            ec = std::errc{};
+        }
+        ptr = widePtr;
+    }
+    return finish(ptr, end, ec, std::isfinite(out));
+}
+
+Converted convertReal(const char* p, const char* end, double& out) {
+    if (p < end && *p == '+') ++p;
+    auto [ptr, ec] = std::from_chars(p, end, out);
+    if (ec == std::errc::result_out_of_range && hasNegativeExponent(p, ptr)) {
+        long double wide = 0.0L;
+        std::from_chars(p, end, wide);
+        if (std::fabs(wide) < 1.0L) {  // underflow, not overflow
+            out = static_cast<double>(wide);
+            ec = std::errc{};
+        }
+    }
+    return finish(ptr, end, ec, std::isfinite(out));
+}
+
+// Reads [+-]digits or [+-]0xHEX into a 64-bit value; `hex` tells which form it was.
+struct IntegerToken {
+    std::int64_t value = 0;
+    const char* end = nullptr;
+    bool ok = false;
+    bool overflow = false;
+    bool hex = false;
+};
+IntegerToken readInteger(const char* p, const char* end) {
+    IntegerToken t;
+    bool negative = false;
+    if (p < end && (*p == '+' || *p == '-')) {
+        negative = *p == '-';
+        ++p;
+    }
+    int base = 10;
+    if (end - p > 2 && p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
+        base = 16;
+        p += 2;
+        t.hex = true;
+    }
+    std::uint64_t magnitude = 0;
+    const auto [ptr, ec] = std::from_chars(p, end, magnitude, base);
+    t.end = ptr;
+    if (ec == std::errc::invalid_argument || (ptr < end && !Lexer::isDelimiter(*ptr))) return t;
+    t.ok = true;
+    if (ec == std::errc::result_out_of_range || magnitude > (std::uint64_t{1} << 62)) {
+        t.overflow = true;
+        return t;
+    }
+    t.value = negative ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
+    return t;
+}
+
+bool int32FromToken(const IntegerToken& t, std::int32_t& out) {
+    // Hexadecimal values may use all 32 bits (0xFFFFFFFF is -1), as colours packed into SFInt32 do.
+    const std::int64_t low = std::numeric_limits<std::int32_t>::min();
+    const std::int64_t high = t.hex ? std::int64_t{0xFFFFFFFF} : std::numeric_limits<std::int32_t>::max();
+    if (t.overflow || t.value < low || t.value > high) return false;
+    out = static_cast<std::int32_t>(static_cast<std::uint32_t>(t.value));
+    return true;
+}
+
 // The fast paths of the element readers, straight on the text: each returns the end of what it
 // read, or nullptr when the general reader must decide (it then also reports any error).
 template <class T>
@@ -109,8 +204,9 @@ const char* fastElement(const char* p, const char* end, T& out) {
     }
 }
 
-// The numbers in [p, end), which must hold nothing but numbers the fast path reads and
-// separators (no comment, no bracket), appended to `out`; false on anything else. Gives the
+// The numbers in [p, end), which must hold nothing but valid numbers and separators (no
+// comment, no bracket), appended to `out` as the element readers read them; false on anything
+// else (the readers then report it). Gives the
 // mapped text back behind itself as the serial cursor does (Lexer::releaseConsumed).
 template <class N>
 bool readNumbersInto(const char* p, const char* end, const Lexer& lexer, std::vector<N>& out) {
@@ -119,8 +215,17 @@ bool readNumbersInto(const char* p, const char* end, const Lexer& lexer, std::ve
         while (p < end && character::is(*p, character::kSpace)) ++p;
         if (p == end) return true;
         N value{};
-        p = fastNumber(p, end, value);
-        if (p == nullptr) return false;
+        if (const char* next = fastNumber(p, end, value); next != nullptr) {
+            p = next;
+        } else if constexpr (std::is_same_v<N, std::int32_t>) {
+            const IntegerToken t = readInteger(p, end);
+            if (!t.ok || !int32FromToken(t, value)) return false;
+            p = t.end;
+        } else {
+            const Converted converted = convertReal(p, end, value);
+            if (converted.status != Conversion::Ok) return false;
+            p = converted.end;
+        }
         out.push_back(value);
         if (p - released >= Lexer::kReleaseStep) {
             lexer.releaseBetween(released, p);
@@ -146,130 +251,37 @@ void ValueParser::expected(std::string_view what) {
 template <class T>
 bool ValueParser::readReal(T& out) {
     lexer_.skipSpace();
-    if (const char* next = fastNumber(lexer_.position(), lexer_.end(), out); next != nullptr) {
+    const char* start = lexer_.position();
+    if (const char* next = fastNumber(start, lexer_.end(), out); next != nullptr) {
         lexer_.setPosition(next);
         return true;
     }
-    if constexpr (std::is_same_v<T, float>) return readFloatFromChars(out);
-    else return readDoubleFromChars(out);
+    const Converted converted = convertReal(start, lexer_.end(), out);
+    switch (converted.status) {
+        case Conversion::Ok:
+            lexer_.setPosition(converted.end);
+            return true;
+        case Conversion::NotANumber:
+            expected("a number");
+            return false;
+        case Conversion::OutOfRange:
+            sink_.error(lexer_.locAt(start), "number " + quoted(start, converted.end) + " is out of range for field '" +
+                                                 std::string{fieldName_} + "' (" +
+                                                 std::string{nodes::fieldTypeName(fieldType_)} + ")");
+            break;
+        case Conversion::NonFinite:
+            sink_.error(lexer_.locAt(start), "non-finite number " + quoted(start, converted.end) + " in field '" +
+                                                 std::string{fieldName_} + "' (" +
+                                                 std::string{nodes::fieldTypeName(fieldType_)} + ")");
+            break;
+    }
+    lexer_.setPosition(converted.end);
+    return false;
 }
 
 bool ValueParser::readFloat(float& out) { return readReal(out); }
 
-bool ValueParser::readFloatFromChars(float& out) {
-    const char* start = lexer_.position();
-    const char* end = lexer_.end();
-    const char* p = start;
-    if (p < end && *p == '+') ++p;
-    auto [ptr, ec] = std::from_chars(p, end, out);
-    if (ec == std::errc::result_out_of_range) {
-        // from_chars reports underflow too: keep tiny values (as 0 or a denormal), reject only overflow.
-        double wide = 0.0;
-        const auto [widePtr, wideEc] = std::from_chars(p, end, wide);
-        if (wideEc == std::errc{} && std::isfinite(wide) && std::fabs(wide) <= std::numeric_limits<float>::max()) {
-            out = static_cast<float>(wide);
-            ec = std::errc{};
-        } else if (wideEc == std::errc::result_out_of_range && std::memchr(p, '-', widePtr - p) != nullptr &&
-                   (std::memchr(p, 'e', widePtr - p) != nullptr || std::memchr(p, 'E', widePtr - p) != nullptr)) {
-            out = 0.0f;  // an exponent below the double range, e.g. 1e-400
-            ec = std::errc{};
-        }
-        ptr = widePtr;
-    }
-    if (ec == std::errc::invalid_argument || (ptr < end && !Lexer::isDelimiter(*ptr))) {
-        expected("a number");
-        return false;
-    }
-    if (ec != std::errc{}) {
-        sink_.error(lexer_.locAt(start), "number " + quoted(start, ptr) + " is out of range for field '" +
-                                             std::string{fieldName_} + "' (" +
-                                             std::string{nodes::fieldTypeName(fieldType_)} + ")");
-        lexer_.setPosition(ptr);
-        return false;
-    }
-    lexer_.setPosition(ptr);
-    if (!std::isfinite(out)) {
-        sink_.error(lexer_.locAt(start), "non-finite number " + quoted(start, ptr) + " in field '" +
-                                             std::string{fieldName_} + "' (" +
-                                             std::string{nodes::fieldTypeName(fieldType_)} + ")");
-        return false;
-    }
-    return true;
-}
-
 bool ValueParser::readDouble(double& out) { return readReal(out); }
-
-bool ValueParser::readDoubleFromChars(double& out) {
-    const char* start = lexer_.position();
-    const char* end = lexer_.end();
-    const char* p = start;
-    if (p < end && *p == '+') ++p;
-    auto [ptr, ec] = std::from_chars(p, end, out);
-    if (ec == std::errc::result_out_of_range && std::memchr(p, '-', ptr - p) != nullptr &&
-        (std::memchr(p, 'e', ptr - p) != nullptr || std::memchr(p, 'E', ptr - p) != nullptr)) {
-        long double wide = 0.0L;
-        std::from_chars(p, end, wide);
-        if (std::fabs(wide) < 1.0L) {  // underflow, not overflow
-            out = static_cast<double>(wide);
-            ec = std::errc{};
-        }
-    }
-    if (ec == std::errc::invalid_argument || (ptr < end && !Lexer::isDelimiter(*ptr))) {
-        expected("a number");
-        return false;
-    }
-    if (ec != std::errc{}) {
-        sink_.error(lexer_.locAt(start), "number " + quoted(start, ptr) + " is out of range for field '" +
-                                             std::string{fieldName_} + "' (" +
-                                             std::string{nodes::fieldTypeName(fieldType_)} + ")");
-        lexer_.setPosition(ptr);
-        return false;
-    }
-    lexer_.setPosition(ptr);
-    if (!std::isfinite(out)) {
-        sink_.error(lexer_.locAt(start), "non-finite number " + quoted(start, ptr) + " in field '" +
-                                             std::string{fieldName_} + "' (" +
-                                             std::string{nodes::fieldTypeName(fieldType_)} + ")");
-        return false;
-    }
-    return true;
-}
-
-namespace {
-// Reads [+-]digits or [+-]0xHEX into a 64-bit value; `hex` tells which form it was.
-struct IntegerToken {
-    std::int64_t value = 0;
-    const char* end = nullptr;
-    bool ok = false;
-    bool overflow = false;
-    bool hex = false;
-};
-IntegerToken readInteger(const char* p, const char* end) {
-    IntegerToken t;
-    bool negative = false;
-    if (p < end && (*p == '+' || *p == '-')) {
-        negative = *p == '-';
-        ++p;
-    }
-    int base = 10;
-    if (end - p > 2 && p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
-        base = 16;
-        p += 2;
-        t.hex = true;
-    }
-    std::uint64_t magnitude = 0;
-    const auto [ptr, ec] = std::from_chars(p, end, magnitude, base);
-    t.end = ptr;
-    if (ec == std::errc::invalid_argument || (ptr < end && !Lexer::isDelimiter(*ptr))) return t;
-    t.ok = true;
-    if (ec == std::errc::result_out_of_range || magnitude > (std::uint64_t{1} << 62)) {
-        t.overflow = true;
-        return t;
-    }
-    t.value = negative ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
-    return t;
-}
-}  // namespace
 
 bool ValueParser::readInt32(std::int32_t& out) {
     lexer_.skipSpace();
@@ -285,16 +297,12 @@ bool ValueParser::readInt32(std::int32_t& out) {
         return false;
     }
     lexer_.setPosition(t.end);
-    // Hexadecimal values may use all 32 bits (0xFFFFFFFF is -1), as colours packed into SFInt32 do.
-    const std::int64_t low = std::numeric_limits<std::int32_t>::min();
-    const std::int64_t high = t.hex ? std::int64_t{0xFFFFFFFF} : std::numeric_limits<std::int32_t>::max();
-    if (t.overflow || t.value < low || t.value > high) {
+    if (!int32FromToken(t, out)) {
         sink_.error(lexer_.locAt(start), "integer " + quoted(start, t.end) + " is out of range for field '" +
                                              std::string{fieldName_} + "' (" +
                                              std::string{nodes::fieldTypeName(fieldType_)} + ")");
         return false;
     }
-    out = static_cast<std::int32_t>(static_cast<std::uint32_t>(t.value));
     return true;
 }
 

@@ -50,8 +50,6 @@ public:
 private:
     template <class T>
     bool readReal(T& out);  ///< float or double: the short-decimal fast path, else from_chars.
-    bool readFloatFromChars(float& out);
-    bool readDoubleFromChars(double& out);
     template <class T>
     bool readValue(T& out);
     template <class T>
