@@ -204,34 +204,57 @@ const char* fastElement(const char* p, const char* end, T& out) {
     }
 }
 
-// The numbers in [p, end), which must hold nothing but valid numbers and separators (no
-// comment, no bracket), appended to `out` as the element readers read them; false on anything
-// else (the readers then report it). Gives the
-// mapped text back behind itself as the serial cursor does (Lexer::releaseConsumed).
-template <class N>
-bool readNumbersInto(const char* p, const char* end, const Lexer& lexer, std::vector<N>& out) {
-    const char* released = p;
-    for (;;) {
-        while (p < end && character::is(*p, character::kSpace)) ++p;
-        if (p == end) return true;
-        N value{};
-        if (const char* next = fastNumber(p, end, value); next != nullptr) {
-            p = next;
+// The pieces of a big value (ValueParser::readRestInParallel) read the text between two
+// separators, which must hold nothing but valid numbers and separators (no comment, no
+// bracket), as the element readers read them, and report nothing: anything else makes them
+// give up (the serial readers then report it). Each gives the mapped text back behind itself as
+// the serial cursor does (Lexer::releaseConsumed).
+class PieceReader {
+public:
+    PieceReader(const char* begin, const Lexer& lexer) : p_{begin}, released_{begin}, lexer_{lexer} {}
+
+    /// The next number, skipping separators first; false when none ends before `end`.
+    template <class N>
+    bool number(const char* end, N& out) {
+        while (p_ < end && character::is(*p_, character::kSpace)) ++p_;
+        if (const char* next = fastNumber(p_, end, out); next != nullptr) {
+            p_ = next;
         } else if constexpr (std::is_same_v<N, std::int32_t>) {
-            const IntegerToken t = readInteger(p, end);
-            if (!t.ok || !int32FromToken(t, value)) return false;
-            p = t.end;
+            const IntegerToken t = readInteger(p_, end);
+            if (!t.ok || !int32FromToken(t, out)) return false;
+            p_ = t.end;
         } else {
-            const Converted converted = convertReal(p, end, value);
+            const Converted converted = convertReal(p_, end, out);
             if (converted.status != Conversion::Ok) return false;
-            p = converted.end;
+            p_ = converted.end;
         }
-        out.push_back(value);
-        if (p - released >= Lexer::kReleaseStep) {
-            lexer.releaseBetween(released, p);
-            released = p;
+        if (p_ - released_ >= Lexer::kReleaseStep) {
+            lexer_.releaseBetween(released_, p_);
+            released_ = p_;
         }
+        return true;
     }
+    /// Whether only separators are left before `end` (or the reader is past it).
+    bool done(const char* end) {
+        while (p_ < end && character::is(*p_, character::kSpace)) ++p_;
+        return p_ >= end;
+    }
+    const char* position() const { return p_; }
+
+private:
+    const char* p_;
+    const char* released_;
+    const Lexer& lexer_;
+};
+
+// The first ']' in [here, end): a near one serially, a big value's on several threads (this scan
+// is the first read of the text, a quarter of the serial load of the grid world).
+const char* findClose(const char* here, const char* end, std::size_t nearBytes, std::size_t threads) {
+    const std::size_t near = std::min(static_cast<std::size_t>(end - here), nearBytes);
+    if (const void* close = std::memchr(here, ']', near); close != nullptr) return static_cast<const char*>(close);
+    const std::string_view rest{here + near, static_cast<std::size_t>(end - here) - near};
+    if (threads < 2) return static_cast<const char*>(std::memchr(rest.data(), ']', rest.size()));
+    return core::parallelFind(rest, ']', threads);
 }
 
 }  // namespace
@@ -485,8 +508,8 @@ bool ValueParser::readMulti(std::vector<T>& out) {
             // Reserve once from the density of the first values, so big arrays grow without copies.
             if (out.size() == 64) {
                 const char* here = lexer_.position();
-                const void* close = std::memchr(here, ']', static_cast<std::size_t>(lexer_.end() - here));
-                const char* last = close != nullptr ? static_cast<const char*>(close) : lexer_.end();
+                const char* close = findClose(here, lexer_.end(), 2 * minPieceBytes_, threads_);
+                const char* last = close != nullptr ? close : lexer_.end();
                 const auto perValue = static_cast<double>(here - first) / 64.0;
                 const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
                 out.reserve(64 + estimate + estimate / 32 + 16);
@@ -522,32 +545,64 @@ bool ValueParser::readRestInParallel(const char* begin, const char* end, double 
         while (cut < end && !character::is(*cut, character::kSpace)) ++cut;
         cuts[part] = cut;
     }
+    // Part 0 appends whole elements straight to `out` while they start before the first cut (its
+    // last one may end in part 1). The other parts read numbers into buffers, noting where their
+    // first kCount numbers end, to drop those part 0 has read already.
+    const std::size_t kept = out.size();
+    const char* partZeroEnd = begin;
     std::vector<std::vector<Number>> pieces(parts);
+    std::vector<std::array<const char*, kCount>> firstEnds(parts);
     std::vector<char> ok(parts, 0);  // not vector<bool>: each thread writes its own element
     const double bytesPerNumber = bytesPerValue / static_cast<double>(kCount);
     core::parallelRanges(parts, parts, [&](std::size_t part, std::size_t, std::size_t) {
+        PieceReader reader{cuts[part], lexer_};
+        if (part == 0) {
+            while (!reader.done(cuts[1])) {
+                std::array<Number, kCount> numbers{};
+                for (Number& n : numbers)
+                    if (!reader.number(end, n)) return;
+                std::memcpy(static_cast<void*>(&out.emplace_back()), numbers.data(), sizeof(T));
+                partZeroEnd = reader.position();
+            }
+            ok[0] = 1;
+            return;
+        }
+        std::vector<Number>& piece = pieces[part];
         const auto pieceBytes = static_cast<double>(cuts[part + 1] - cuts[part]);
-        pieces[part].reserve(static_cast<std::size_t>(pieceBytes / bytesPerNumber * 1.03) + 16);
-        ok[part] = readNumbersInto(cuts[part], cuts[part + 1], lexer_, pieces[part]);
+        piece.reserve(static_cast<std::size_t>(pieceBytes / bytesPerNumber * 1.03) + 16);
+        core::adviseHugePages(piece.data(), piece.capacity() * sizeof(Number));
+        Number n{};
+        while (!reader.done(cuts[part + 1])) {
+            if (!reader.number(cuts[part + 1], n)) return;
+            piece.push_back(n);
+            if (piece.size() <= kCount) firstEnds[part][piece.size() - 1] = reader.position();
+        }
+        // Part 0 may read up to kCount - 1 numbers of part 1; with fewer here it could reach part 2.
+        ok[part] = part > 1 || piece.size() >= kCount;
     });
+    std::size_t skip = 0;  // the numbers of part 1 that part 0 has read
+    while (skip < kCount && skip < pieces[1].size() && firstEnds[1][skip] <= partZeroEnd) ++skip;
     std::size_t numbers = 0;
     for (const std::vector<Number>& piece : pieces) numbers += piece.size();
-    if (std::find(ok.begin(), ok.end(), 0) != ok.end() || numbers % kCount != 0) return false;
-    if (const std::size_t wanted = out.size() + numbers / kCount; out.capacity() < wanted) {
+    if (std::find(ok.begin(), ok.end(), 0) != ok.end() || (numbers - skip) % kCount != 0) {
+        out.resize(kept);
+        return false;
+    }
+    if (const std::size_t wanted = out.size() + (numbers - skip) / kCount; out.capacity() < wanted) {
         out.reserve(wanted);
         core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
     }
-    // An element may straddle two pieces: its first numbers wait in `carry`. Each piece is freed
-    // once copied, so the field's values exist about once, plus the piece being copied.
+    // An element may straddle two parts: its first numbers wait in `carry`. Each buffer is freed
+    // once copied, so the values exist about once, plus the buffers not yet copied.
     std::array<Number, kCount> carry{};
     std::size_t carried = 0;
-    for (std::vector<Number>& piece : pieces) {
-        std::size_t i = 0;
+    for (std::size_t part = 1; part < parts; ++part) {
+        std::vector<Number>& piece = pieces[part];
+        std::size_t i = part == 1 ? skip : 0;
         if (carried > 0) {
             while (carried < kCount && i < piece.size()) carry[carried++] = piece[i++];
             if (carried == kCount) {
-                T& value = out.emplace_back();
-                std::memcpy(static_cast<void*>(&value), carry.data(), sizeof(T));
+                std::memcpy(static_cast<void*>(&out.emplace_back()), carry.data(), sizeof(T));
                 carried = 0;
             }
         }
