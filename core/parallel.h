@@ -6,7 +6,6 @@
 
 #include <cstddef>
 #include <functional>
-#include <string_view>
 
 namespace bumpview::core {
 
@@ -18,12 +17,6 @@ std::size_t hardwareThreads();
 /// returns when all are done. `parts` = 1 runs body(0, 0, count) here.
 void parallelRanges(std::size_t count, std::size_t parts,
                     const std::function<void(std::size_t part, std::size_t begin, std::size_t end)>& body);
-
-/// The first `c` in `text`, or nullptr: memchr over chunks of kFindChunkBytes that `parts`
-/// threads take in turn, each stopping at a chunk after the first hit. Reads at most about
-/// `parts` chunks past the hit.
-const char* parallelFind(std::string_view text, char c, std::size_t parts);
-inline constexpr std::size_t kFindChunkBytes = std::size_t{1} << 20;
 
 /// The range of part `part` of `parts` in [0, count), as parallelRanges cuts it.
 inline std::size_t partBegin(std::size_t count, std::size_t parts, std::size_t part) { return count * part / parts; }

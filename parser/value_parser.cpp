@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -247,14 +248,33 @@ private:
     const Lexer& lexer_;
 };
 
-// The first ']' in [here, end): a near one serially, a big value's on several threads (this scan
-// is the first read of the text, a quarter of the serial load of the grid world).
-const char* findClose(const char* here, const char* end, std::size_t nearBytes, std::size_t threads) {
-    const std::size_t near = std::min(static_cast<std::size_t>(end - here), nearBytes);
-    if (const void* close = std::memchr(here, ']', near); close != nullptr) return static_cast<const char*>(close);
-    const std::string_view rest{here + near, static_cast<std::size_t>(end - here) - near};
-    if (threads < 2) return static_cast<const char*>(std::memchr(rest.data(), ']', rest.size()));
-    return core::parallelFind(rest, ']', threads);
+// How many runs of anything but separators start in [p, p + n); one that starts at p counts
+// only when p[-1] is a separator (chunks of a big value start at a separator, or right after
+// a number: a run there is no number, and the parse that checks the count gives up). Expects:
+// p[-1] is readable. 16 bytes at a time in GCC/Clang vectors (12 GB/s here, against 0.6 GB/s
+// for the byte loop, which GCC 12 vectorizes badly), the tail byte by byte.
+bool isSeparatorByte(unsigned char c) { return c <= ' ' || c == ','; }
+
+std::size_t countTokens(const char* p, std::size_t n) {
+    using Bytes = unsigned char __attribute__((vector_size(16)));
+    std::size_t count = 0;
+    std::size_t i = 0;
+    while (i + 16 <= n) {
+        Bytes starts{};  // per lane, at most 255 blocks, so no lane wraps
+        for (int block = 0; block < 255 && i + 16 <= n; ++block, i += 16) {
+            Bytes here;
+            Bytes before;
+            std::memcpy(&here, p + i, 16);
+            std::memcpy(&before, p + i - 1, 16);
+            const auto separator = reinterpret_cast<Bytes>((here <= ' ') | (here == ','));
+            const auto separatorBefore = reinterpret_cast<Bytes>((before <= ' ') | (before == ','));
+            starts -= separatorBefore & ~separator;  // lanes are 0 or 0xFF: subtracting counts them
+        }
+        for (int lane = 0; lane < 16; ++lane) count += starts[lane];
+    }
+    for (; i < n; ++i)
+        count += isSeparatorByte(static_cast<unsigned char>(p[i - 1])) && !isSeparatorByte(static_cast<unsigned char>(p[i]));
+    return count;
 }
 
 }  // namespace
@@ -508,113 +528,113 @@ bool ValueParser::readMulti(std::vector<T>& out) {
             // Reserve once from the density of the first values, so big arrays grow without copies.
             if (out.size() == 64) {
                 const char* here = lexer_.position();
-                const char* close = findClose(here, lexer_.end(), 2 * minPieceBytes_, threads_);
-                const char* last = close != nullptr ? close : lexer_.end();
                 const auto perValue = static_cast<double>(here - first) / 64.0;
-                const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
-                out.reserve(64 + estimate + estimate / 32 + 16);
                 if constexpr (!std::is_same_v<T, bool>) {
-                    core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
-                    // The rest up to the ']' in pieces; when that fails the loop goes on from here.
-                    if (close != nullptr && readRestInParallel(here, last, perValue, out)) {
-                        lexer_.setPosition(last);
+                    // The rest up to the ']' on several threads; when that fails the loop goes on from here.
+                    if (const char* close = readRestInParallel(here, out); close != nullptr) {
+                        lexer_.setPosition(close);
                         lexer_.releaseConsumed();
+                        continue;
                     }
                 }
+                const void* close = std::memchr(here, ']', static_cast<std::size_t>(lexer_.end() - here));
+                const char* last = close != nullptr ? static_cast<const char*>(close) : lexer_.end();
+                const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
+                out.reserve(64 + estimate + estimate / 32 + 16);
+                if constexpr (!std::is_same_v<T, bool>) core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
             }
         }
     }
 }
 
-// The pieces are cut at separators, so no number is split, and only read numbers the serial
-// fast path reads, with the same function: their concatenation is the serial result. A piece
-// that meets anything else (a comment, a word, a number only the general reader takes or
-// rejects) makes the whole rest go the serial way, which reports exactly what it always did.
+// Two passes over the rest of a big value, both on every thread. The first takes chunks of the
+// text in turn, each starting at a separator, and counts the numbers in each up to the first
+// ']'. With the counts known, the field gets its final size at once and the second pass parses
+// contiguous runs of chunks straight into their places. Parts only read what the serial reader
+// reads, with the same functions (PieceReader), and must find exactly the counted numbers, so
+// the result is the serial one bit for bit. Anything else (a comment, a word, a number the
+// serial reader rejects, no ']') leaves `out` as it was and returns nullptr: the serial loop
+// goes on and reports exactly what it always did. Returns the ']' otherwise.
 template <class T>
-bool ValueParser::readRestInParallel(const char* begin, const char* end, double bytesPerValue, std::vector<T>& out) {
+const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& out) {
     using Number = typename Numbers<T>::Number;
     constexpr std::size_t kCount = Numbers<T>::kCount;
     static_assert(sizeof(T) == kCount * sizeof(Number) && std::is_trivially_copyable_v<T>);
-    const auto bytes = static_cast<std::size_t>(end - begin);
-    const std::size_t parts = std::min(threads_, bytes / minPieceBytes_);
-    if (parts < 2) return false;
-    std::vector<const char*> cuts(parts + 1, end);
-    cuts[0] = begin;
-    for (std::size_t part = 1; part < parts; ++part) {
-        const char* cut = std::max(begin + core::partBegin(bytes, parts, part), cuts[part - 1]);
-        while (cut < end && !character::is(*cut, character::kSpace)) ++cut;
-        cuts[part] = cut;
-    }
-    // Part 0 appends whole elements straight to `out` while they start before the first cut (its
-    // last one may end in part 1). The other parts read numbers into buffers, noting where their
-    // first kCount numbers end, to drop those part 0 has read already.
-    const std::size_t kept = out.size();
-    const char* partZeroEnd = begin;
-    std::vector<std::vector<Number>> pieces(parts);
-    std::vector<std::array<const char*, kCount>> firstEnds(parts);
-    std::vector<char> ok(parts, 0);  // not vector<bool>: each thread writes its own element
-    const double bytesPerNumber = bytesPerValue / static_cast<double>(kCount);
-    core::parallelRanges(parts, parts, [&](std::size_t part, std::size_t, std::size_t) {
-        PieceReader reader{cuts[part], lexer_};
-        if (part == 0) {
-            while (!reader.done(cuts[1])) {
-                std::array<Number, kCount> numbers{};
-                for (Number& n : numbers)
-                    if (!reader.number(end, n)) return;
-                std::memcpy(static_cast<void*>(&out.emplace_back()), numbers.data(), sizeof(T));
-                partZeroEnd = reader.position();
+    const auto left = static_cast<std::size_t>(lexer_.end() - here);
+    // Small values (most of them) end within two pieces: one memchr, no thread.
+    if (threads_ < 2 || std::memchr(here, ']', std::min(left, 2 * minPieceBytes_)) != nullptr) return nullptr;
+
+    // Pass 1. Chunk c starts at the first separator in the minPieceBytes_ bytes from
+    // here + c * minPieceBytes_, or at the end of the text (a longer run without one is no list
+    // of numbers).
+    const std::size_t chunks = (left + minPieceBytes_ - 1) / minPieceBytes_;
+    const auto chunkBegin = [&](std::size_t chunk) -> const char* {
+        if (chunk == 0) return here;
+        if (chunk >= chunks) return lexer_.end();
+        const char* p = here + chunk * minPieceBytes_;
+        const char* limit = std::min(p + minPieceBytes_, lexer_.end());
+        while (p < limit && !character::is(*p, character::kSpace)) ++p;
+        return p < limit || limit == lexer_.end() ? p : nullptr;
+    };
+    constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+    std::atomic<std::size_t> nextChunk{0};
+    std::atomic<std::size_t> lastChunk{kNone};  // the first chunk holding a ']' or a run without separators
+    std::vector<std::size_t> counts(chunks, 0);
+    std::vector<const char*> begins(chunks + 1, nullptr);
+    std::vector<const char*> brackets(chunks, nullptr);
+    const std::size_t threads = std::min(threads_, chunks);
+    core::parallelRanges(threads, threads, [&](std::size_t, std::size_t, std::size_t) {
+        // Chunks are handed out in order and a thread stops only at chunks after a known last
+        // one, so every chunk before the last is counted by the time the threads are joined.
+        for (std::size_t chunk = nextChunk++; chunk < chunks && chunk < lastChunk.load(); chunk = nextChunk++) {
+            const char* begin = chunkBegin(chunk);
+            const char* end = chunkBegin(chunk + 1);
+            if (begin != nullptr && end != nullptr) {
+                brackets[chunk] = static_cast<const char*>(std::memchr(begin, ']', static_cast<std::size_t>(end - begin)));
+                begins[chunk] = begin;
+                counts[chunk] = countTokens(begin, static_cast<std::size_t>((brackets[chunk] != nullptr ? brackets[chunk] : end) - begin));
+                if (brackets[chunk] == nullptr) continue;
             }
-            ok[0] = 1;
-            return;
+            std::size_t known = lastChunk.load();
+            while (chunk < known && !lastChunk.compare_exchange_weak(known, chunk)) {
+            }
         }
-        std::vector<Number>& piece = pieces[part];
-        const auto pieceBytes = static_cast<double>(cuts[part + 1] - cuts[part]);
-        piece.reserve(static_cast<std::size_t>(pieceBytes / bytesPerNumber * 1.03) + 16);
-        core::adviseHugePages(piece.data(), piece.capacity() * sizeof(Number));
-        Number n{};
-        while (!reader.done(cuts[part + 1])) {
-            if (!reader.number(cuts[part + 1], n)) return;
-            piece.push_back(n);
-            if (piece.size() <= kCount) firstEnds[part][piece.size() - 1] = reader.position();
-        }
-        // Part 0 may read up to kCount - 1 numbers of part 1; with fewer here it could reach part 2.
-        ok[part] = part > 1 || piece.size() >= kCount;
     });
-    std::size_t skip = 0;  // the numbers of part 1 that part 0 has read
-    while (skip < kCount && skip < pieces[1].size() && firstEnds[1][skip] <= partZeroEnd) ++skip;
+    const std::size_t last = lastChunk.load();
+    if (last == kNone || brackets[last] == nullptr) return nullptr;
+    const char* close = brackets[last];
+    begins[last + 1] = close;
     std::size_t numbers = 0;
-    for (const std::vector<Number>& piece : pieces) numbers += piece.size();
-    if (std::find(ok.begin(), ok.end(), 0) != ok.end() || (numbers - skip) % kCount != 0) {
-        out.resize(kept);
-        return false;
-    }
-    if (const std::size_t wanted = out.size() + (numbers - skip) / kCount; out.capacity() < wanted) {
-        out.reserve(wanted);
-        core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
-    }
-    // An element may straddle two parts: its first numbers wait in `carry`. Each buffer is freed
-    // once copied, so the values exist about once, plus the buffers not yet copied.
-    std::array<Number, kCount> carry{};
-    std::size_t carried = 0;
-    for (std::size_t part = 1; part < parts; ++part) {
-        std::vector<Number>& piece = pieces[part];
-        std::size_t i = part == 1 ? skip : 0;
-        if (carried > 0) {
-            while (carried < kCount && i < piece.size()) carry[carried++] = piece[i++];
-            if (carried == kCount) {
-                std::memcpy(static_cast<void*>(&out.emplace_back()), carry.data(), sizeof(T));
-                carried = 0;
-            }
+    for (std::size_t chunk = 0; chunk <= last; ++chunk) numbers += counts[chunk];
+    if (numbers % kCount != 0) return nullptr;
+
+    // Pass 2: runs of chunks, each written from its first number's place on.
+    const std::size_t kept = out.size();
+    out.reserve(kept + numbers / kCount);
+    core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+    out.resize(kept + numbers / kCount);
+    auto* bytes = reinterpret_cast<unsigned char*>(out.data() + kept);
+    const std::size_t parts = std::min(threads_, last + 1);
+    std::vector<char> ok(parts, 0);  // not vector<bool>: each thread writes its own element
+    core::parallelRanges(last + 1, parts, [&](std::size_t part, std::size_t firstChunk, std::size_t endChunk) {
+        std::size_t index = 0;  // of the part's first number in the rest of the value
+        for (std::size_t chunk = 0; chunk < firstChunk; ++chunk) index += counts[chunk];
+        std::size_t remaining = 0;
+        for (std::size_t chunk = firstChunk; chunk < endChunk; ++chunk) remaining += counts[chunk];
+        const char* end = begins[endChunk];
+        PieceReader reader{begins[firstChunk], lexer_};
+        for (Number n{}; !reader.done(end); ++index, --remaining) {
+            if (remaining == 0 || !reader.number(end, n)) return;
+            std::memcpy(bytes + index * sizeof(Number), &n, sizeof(Number));
         }
-        const std::size_t whole = (piece.size() - i) / kCount;
-        const std::size_t old = out.size();
-        out.resize(old + whole);
-        std::memcpy(static_cast<void*>(out.data() + old), piece.data() + i, whole * sizeof(T));
-        for (i += whole * kCount; i < piece.size(); ++i) carry[carried++] = piece[i];
-        std::vector<Number>{}.swap(piece);
+        ok[part] = remaining == 0;
+    });
+    if (std::find(ok.begin(), ok.end(), 0) != ok.end()) {
+        out.resize(kept);
+        return nullptr;
     }
     ++parallelValues_;
-    return true;
+    return close;
 }
 
 template <std::size_t I>

@@ -55,7 +55,7 @@ private:
     template <class T>
     bool readMulti(std::vector<T>& out);
     template <class T>
-    bool readRestInParallel(const char* begin, const char* end, double bytesPerValue, std::vector<T>& out);
+    const char* readRestInParallel(const char* here, std::vector<T>& out);
     template <std::size_t I>
     bool parseAlternative(nodes::FieldValue& out);
     bool readImage(nodes::Image& out);
