@@ -205,48 +205,34 @@ const char* fastElement(const char* p, const char* end, T& out) {
     }
 }
 
-// The pieces of a big value (ValueParser::readRestInParallel) read the text between two
-// separators, which must hold nothing but valid numbers and separators (no comment, no
-// bracket), as the element readers read them, and report nothing: anything else makes them
-// give up (the serial readers then report it). Each gives the mapped text back behind itself as
-// the serial cursor does (Lexer::releaseConsumed).
-class PieceReader {
-public:
-    PieceReader(const char* begin, const Lexer& lexer) : p_{begin}, released_{begin}, lexer_{lexer} {}
+// The chunks of a big value (ValueParser::readRestInParallel) hold nothing but valid numbers
+// and separators (no comment, no bracket); these read them as the element readers do, and
+// report nothing: anything else makes them give up (the serial readers then report it).
 
-    /// The next number, skipping separators first; false when none ends before `end`.
-    template <class N>
-    bool number(const char* end, N& out) {
-        while (p_ < end && character::is(*p_, character::kSpace)) ++p_;
-        if (const char* next = fastNumber(p_, end, out); next != nullptr) {
-            p_ = next;
-        } else if constexpr (std::is_same_v<N, std::int32_t>) {
-            const IntegerToken t = readInteger(p_, end);
-            if (!t.ok || !int32FromToken(t, out)) return false;
-            p_ = t.end;
-        } else {
-            const Converted converted = convertReal(p_, end, out);
-            if (converted.status != Conversion::Ok) return false;
-            p_ = converted.end;
-        }
-        if (p_ - released_ >= Lexer::kReleaseStep) {
-            lexer_.releaseBetween(released_, p_);
-            released_ = p_;
-        }
-        return true;
+// The number at `p` (not a separator); its end, or nullptr.
+template <class N>
+const char* readNumber(const char* p, const char* end, N& out) {
+    if (const char* next = fastNumber(p, end, out); next != nullptr) return next;
+    if constexpr (std::is_same_v<N, std::int32_t>) {
+        const IntegerToken t = readInteger(p, end);
+        return t.ok && int32FromToken(t, out) ? t.end : nullptr;
+    } else {
+        const Converted converted = convertReal(p, end, out);
+        return converted.status == Conversion::Ok ? converted.end : nullptr;
     }
-    /// Whether only separators are left before `end` (or the reader is past it).
-    bool done(const char* end) {
-        while (p_ < end && character::is(*p_, character::kSpace)) ++p_;
-        return p_ >= end;
-    }
-    const char* position() const { return p_; }
+}
 
-private:
-    const char* p_;
-    const char* released_;
-    const Lexer& lexer_;
-};
+// Exactly `count` numbers in [p, end), stored one after the other from `out` on.
+template <class N>
+bool readNumbersInto(const char* p, const char* end, std::size_t count, unsigned char* out) {
+    for (std::size_t i = 0;; ++i) {
+        while (p < end && character::is(*p, character::kSpace)) ++p;
+        if (p == end) return i == count;
+        N value{};
+        if (i == count || (p = readNumber(p, end, value)) == nullptr) return false;
+        std::memcpy(out + i * sizeof(N), &value, sizeof(N));
+    }
+}
 
 // How many runs of anything but separators start in [p, p + n); one that starts at p counts
 // only when p[-1] is a separator (chunks of a big value start at a separator, or right after
@@ -590,10 +576,12 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
             const char* begin = chunkBegin(chunk);
             const char* end = chunkBegin(chunk + 1);
             if (begin != nullptr && end != nullptr) {
-                brackets[chunk] = static_cast<const char*>(std::memchr(begin, ']', static_cast<std::size_t>(end - begin)));
+                const auto* bracket =
+                    static_cast<const char*>(std::memchr(begin, ']', static_cast<std::size_t>(end - begin)));
+                brackets[chunk] = bracket;
                 begins[chunk] = begin;
-                counts[chunk] = countTokens(begin, static_cast<std::size_t>((brackets[chunk] != nullptr ? brackets[chunk] : end) - begin));
-                if (brackets[chunk] == nullptr) continue;
+                counts[chunk] = countTokens(begin, static_cast<std::size_t>((bracket != nullptr ? bracket : end) - begin));
+                if (bracket == nullptr) continue;
             }
             std::size_t known = lastChunk.load();
             while (chunk < known && !lastChunk.compare_exchange_weak(known, chunk)) {
@@ -604,32 +592,31 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
     if (last == kNone || brackets[last] == nullptr) return nullptr;
     const char* close = brackets[last];
     begins[last + 1] = close;
-    std::size_t numbers = 0;
-    for (std::size_t chunk = 0; chunk <= last; ++chunk) numbers += counts[chunk];
+    std::vector<std::size_t> firstIndex(last + 2, 0);  // of each chunk's first number
+    for (std::size_t chunk = 0; chunk <= last; ++chunk) firstIndex[chunk + 1] = firstIndex[chunk] + counts[chunk];
+    const std::size_t numbers = firstIndex[last + 1];
     if (numbers % kCount != 0) return nullptr;
 
-    // Pass 2: runs of chunks, each written from its first number's place on.
+    // Pass 2: the threads take the chunks in turn again (a thread that the machine's load holds
+    // back delays the value by one chunk, not by a fixed share) and write each from its first
+    // number's place on, then give its mapped text back.
     const std::size_t kept = out.size();
     out.reserve(kept + numbers / kCount);
     core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
     out.resize(kept + numbers / kCount);
     auto* bytes = reinterpret_cast<unsigned char*>(out.data() + kept);
-    const std::size_t parts = std::min(threads_, last + 1);
-    std::vector<char> ok(parts, 0);  // not vector<bool>: each thread writes its own element
-    core::parallelRanges(last + 1, parts, [&](std::size_t part, std::size_t firstChunk, std::size_t endChunk) {
-        std::size_t index = 0;  // of the part's first number in the rest of the value
-        for (std::size_t chunk = 0; chunk < firstChunk; ++chunk) index += counts[chunk];
-        std::size_t remaining = 0;
-        for (std::size_t chunk = firstChunk; chunk < endChunk; ++chunk) remaining += counts[chunk];
-        const char* end = begins[endChunk];
-        PieceReader reader{begins[firstChunk], lexer_};
-        for (Number n{}; !reader.done(end); ++index, --remaining) {
-            if (remaining == 0 || !reader.number(end, n)) return;
-            std::memcpy(bytes + index * sizeof(Number), &n, sizeof(Number));
+    std::atomic<std::size_t> nextToRead{0};
+    std::atomic<bool> failed{false};
+    const std::size_t readers = std::min(threads_, last + 1);
+    core::parallelRanges(readers, readers, [&](std::size_t, std::size_t, std::size_t) {
+        for (std::size_t chunk = nextToRead++; chunk <= last && !failed.load(); chunk = nextToRead++) {
+            if (!readNumbersInto<Number>(begins[chunk], begins[chunk + 1], counts[chunk],
+                                         bytes + firstIndex[chunk] * sizeof(Number)))
+                failed = true;
+            lexer_.releaseBetween(begins[chunk], begins[chunk + 1]);
         }
-        ok[part] = remaining == 0;
     });
-    if (std::find(ok.begin(), ok.end(), 0) != ok.end()) {
+    if (failed) {
         out.resize(kept);
         return nullptr;
     }
