@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <type_traits>
 
 #include "core/assert.h"
@@ -599,7 +600,7 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
 
     // Pass 2: the threads take the chunks in turn again (a thread that the machine's load holds
     // back delays the value by one chunk, not by a fixed share) and write each from its first
-    // number's place on, then give its mapped text back.
+    // number's place on.
     const std::size_t kept = out.size();
     out.reserve(kept + numbers / kCount);
     core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
@@ -607,13 +608,25 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
     auto* bytes = reinterpret_cast<unsigned char*>(out.data() + kept);
     std::atomic<std::size_t> nextToRead{0};
     std::atomic<bool> failed{false};
+    // The text before the first chunk not yet read is given back in steps of kReleaseStep, as
+    // the serial cursor does (one madvise per chunk cost a tenth of the load).
+    std::vector<char> read(last + 1, 0);
+    std::size_t unread = 0;
+    const char* released = here;
+    std::mutex releasing;
     const std::size_t readers = std::min(threads_, last + 1);
     core::parallelRanges(readers, readers, [&](std::size_t, std::size_t, std::size_t) {
         for (std::size_t chunk = nextToRead++; chunk <= last && !failed.load(); chunk = nextToRead++) {
             if (!readNumbersInto<Number>(begins[chunk], begins[chunk + 1], counts[chunk],
                                          bytes + firstIndex[chunk] * sizeof(Number)))
                 failed = true;
-            lexer_.releaseBetween(begins[chunk], begins[chunk + 1]);
+            const std::lock_guard lock{releasing};
+            read[chunk] = 1;
+            while (unread <= last && read[unread] != 0) ++unread;
+            if (begins[unread] - released >= Lexer::kReleaseStep) {
+                lexer_.releaseBetween(released, begins[unread]);
+                released = begins[unread];
+            }
         }
     });
     if (failed) {
