@@ -260,7 +260,7 @@ std::size_t countTokens(const char* p, std::size_t n) {
         for (int lane = 0; lane < 16; ++lane) count += starts[lane];
     }
     for (; i < n; ++i)
-        count += isSeparatorByte(static_cast<unsigned char>(p[i - 1])) && !isSeparatorByte(static_cast<unsigned char>(p[i]));
+        count += isSeparatorByte(static_cast<unsigned char>((p + i)[-1])) && !isSeparatorByte(static_cast<unsigned char>(p[i]));
     return count;
 }
 
