@@ -235,12 +235,14 @@ bool readNumbersInto(const char* p, const char* end, std::size_t count, unsigned
     }
 }
 
+// The separators of character::kSpace.
+bool isSeparatorByte(unsigned char c) { return c <= ' ' || c == ','; }
+
 // How many runs of anything but separators start in [p, p + n); one that starts at p counts
 // only when p[-1] is a separator (chunks of a big value start at a separator, or right after
 // a number: a run there is no number, and the parse that checks the count gives up). Expects:
 // p[-1] is readable. 16 bytes at a time in GCC/Clang vectors (12 GB/s here, against 0.6 GB/s
 // for the byte loop, which GCC 12 vectorizes badly), the tail byte by byte.
-bool isSeparatorByte(unsigned char c) { return c <= ' ' || c == ','; }
 
 std::size_t countTokens(const char* p, std::size_t n) {
     using Bytes = unsigned char __attribute__((vector_size(16)));
@@ -536,10 +538,10 @@ bool ValueParser::readMulti(std::vector<T>& out) {
 
 // Two passes over the rest of a big value, both on every thread. The first takes chunks of the
 // text in turn, each starting at a separator, and counts the numbers in each up to the first
-// ']'. With the counts known, the field gets its final size at once and the second pass parses
-// contiguous runs of chunks straight into their places. Parts only read what the serial reader
-// reads, with the same functions (PieceReader), and must find exactly the counted numbers, so
-// the result is the serial one bit for bit. Anything else (a comment, a word, a number the
+// ']'. With the counts known, the field gets its final size at once and the second pass takes
+// the chunks in turn again and parses each straight into its place. Chunks only read what the
+// serial reader reads, with the same functions (readNumber), and must hold exactly the counted
+// numbers, so the result is the serial one bit for bit. Anything else (a comment, a word, a number the
 // serial reader rejects, no ']') leaves `out` as it was and returns nullptr: the serial loop
 // goes on and reports exactly what it always did. Returns the ']' otherwise.
 template <class T>
