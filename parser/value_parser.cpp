@@ -1,13 +1,18 @@
 #include "parser/value_parser.h"
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <type_traits>
 
 #include "core/assert.h"
 #include "core/huge_pages.h"
+#include "core/parallel.h"
 #include "parser/decimal.h"
 
 namespace bumpview::parser {
@@ -33,127 +38,48 @@ template <> constexpr int kComponents<glm::dvec2> = 2;
 template <> constexpr int kComponents<glm::dvec3> = 3;
 template <> constexpr int kComponents<glm::dvec4> = 4;
 
-// The fast paths of the element readers, straight on the text: each returns the end of what it
-// read, or nullptr when the general reader must decide (it then also reports any error).
-template <class T>
-    requires std::is_floating_point_v<T>
-const char* fastNumber(const char* p, const char* end, T& out) {
-    if (p < end && *p == '+') ++p;
-    return parseShortDecimal(p, end, out);
-}
-// Plain decimal digits without a leading zero, in range.
-const char* fastNumber(const char* p, const char* end, std::int32_t& out) {
-    const bool negative = p < end && *p == '-';
-    if (negative) ++p;
-    const char* digits = p;
-    std::uint64_t v = 0;
-    p = detail::readDigits(p, end, v);
-    if (p == digits || p - digits > 10 || (p < end && !Lexer::isDelimiter(*p)) || (digits[0] == '0' && p - digits > 1))
-        return nullptr;
-    const std::int64_t s = negative ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v);
-    if (s < std::numeric_limits<std::int32_t>::min() || s > std::numeric_limits<std::int32_t>::max()) return nullptr;
-    out = static_cast<std::int32_t>(s);
-    return p;
+// What the general number readers make of the text, before anything is reported.
+enum class Conversion : std::uint8_t { Ok, NotANumber, OutOfRange, NonFinite };
+struct Converted {
+    Conversion status = Conversion::NotANumber;
+    const char* end = nullptr;  ///< Where the number ends (for Ok, OutOfRange and NonFinite).
+};
+
+bool hasNegativeExponent(const char* p, const char* end) {
+    const auto n = static_cast<std::size_t>(end - p);
+    return std::memchr(p, '-', n) != nullptr && (std::memchr(p, 'e', n) != nullptr || std::memchr(p, 'E', n) != nullptr);
 }
 
-// Element types whose every component has a fast path.
-template <class T>
-constexpr bool kHasFastPath = std::is_same_v<T, std::int32_t> || std::is_same_v<T, float> ||
-                              std::is_same_v<T, double> || kComponents<T> > 0 || std::is_same_v<T, nodes::SFColor> ||
-                              std::is_same_v<T, nodes::SFColorRGBA> || std::is_same_v<T, nodes::Rotation>;
-
-// One whole element, with the separators before each component (comments are left to the
-// lexer: '#' fails the number).
-template <class T>
-const char* fastElement(const char* p, const char* end, T& out) {
-    if constexpr (kComponents<T> > 0) {
-        for (int i = 0; i < kComponents<T> && p != nullptr; ++i) p = fastElement(p, end, out[i]);
-        return p;
-    } else if constexpr (std::is_same_v<T, nodes::SFColor>) {
-        return fastElement(p, end, out.rgb);
-    } else if constexpr (std::is_same_v<T, nodes::SFColorRGBA>) {
-        return fastElement(p, end, out.rgba);
-    } else if constexpr (std::is_same_v<T, nodes::Rotation>) {
-        p = fastElement(p, end, out.axis);
-        return p != nullptr ? fastElement(p, end, out.angle) : nullptr;
-    } else {
-        while (p < end && character::is(*p, character::kSpace)) ++p;
-        return fastNumber(p, end, out);
-    }
+Converted finish(const char* ptr, const char* end, std::errc ec, bool finite) {
+    if (ec == std::errc::invalid_argument || (ptr < end && !Lexer::isDelimiter(*ptr))) return {};
+    if (ec != std::errc{}) return {Conversion::OutOfRange, ptr};
+    return {finite ? Conversion::Ok : Conversion::NonFinite, ptr};
 }
 
-}  // namespace
-
-void ValueParser::expected(std::string_view what) {
-    sink_.error(lexer_.loc(), "expected " + std::string{what} + " for field '" + std::string{fieldName_} + "' (" +
-                                  std::string{nodes::fieldTypeName(fieldType_)} + "), found " +
-                                  lexer_.describeToken());
-}
-
-template <class T>
-bool ValueParser::readReal(T& out) {
-    lexer_.skipSpace();
-    if (const char* next = fastNumber(lexer_.position(), lexer_.end(), out); next != nullptr) {
-        lexer_.setPosition(next);
-        return true;
-    }
-    if constexpr (std::is_same_v<T, float>) return readFloatFromChars(out);
-    else return readDoubleFromChars(out);
-}
-
-bool ValueParser::readFloat(float& out) { return readReal(out); }
-
-bool ValueParser::readFloatFromChars(float& out) {
-    const char* start = lexer_.position();
-    const char* end = lexer_.end();
-    const char* p = start;
+// std::from_chars with the rules of spec/limits.md (Numbers): an optional '+', and tiny values
+// kept (as 0 or a denormal) where from_chars reports underflow; only overflow is out of range.
+Converted convertReal(const char* p, const char* end, float& out) {
     if (p < end && *p == '+') ++p;
     auto [ptr, ec] = std::from_chars(p, end, out);
     if (ec == std::errc::result_out_of_range) {
-        // from_chars reports underflow too: keep tiny values (as 0 or a denormal), reject only overflow.
         double wide = 0.0;
         const auto [widePtr, wideEc] = std::from_chars(p, end, wide);
         if (wideEc == std::errc{} && std::isfinite(wide) && std::fabs(wide) <= std::numeric_limits<float>::max()) {
             out = static_cast<float>(wide);
             ec = std::errc{};
-        } else if (wideEc == std::errc::result_out_of_range && std::memchr(p, '-', widePtr - p) != nullptr &&
-                   (std::memchr(p, 'e', widePtr - p) != nullptr || std::memchr(p, 'E', widePtr - p) != nullptr)) {
+        } else if (wideEc == std::errc::result_out_of_range && hasNegativeExponent(p, widePtr)) {
             out = 0.0f;  // an exponent below the double range, e.g. 1e-400
             ec = std::errc{};
         }
         ptr = widePtr;
     }
-    if (ec == std::errc::invalid_argument || (ptr < end && !Lexer::isDelimiter(*ptr))) {
-        expected("a number");
-        return false;
-    }
-    if (ec != std::errc{}) {
-        sink_.error(lexer_.locAt(start), "number " + quoted(start, ptr) + " is out of range for field '" +
-                                             std::string{fieldName_} + "' (" +
-                                             std::string{nodes::fieldTypeName(fieldType_)} + ")");
-        lexer_.setPosition(ptr);
-        return false;
-    }
-    lexer_.setPosition(ptr);
-    if (!std::isfinite(out)) {
-        sink_.error(lexer_.locAt(start), "non-finite number " + quoted(start, ptr) + " in field '" +
-                                             std::string{fieldName_} + "' (" +
-                                             std::string{nodes::fieldTypeName(fieldType_)} + ")");
-        return false;
-    }
-    return true;
+    return finish(ptr, end, ec, std::isfinite(out));
 }
 
-bool ValueParser::readDouble(double& out) { return readReal(out); }
-
-bool ValueParser::readDoubleFromChars(double& out) {
-    const char* start = lexer_.position();
-    const char* end = lexer_.end();
-    const char* p = start;
+Converted convertReal(const char* p, const char* end, double& out) {
     if (p < end && *p == '+') ++p;
     auto [ptr, ec] = std::from_chars(p, end, out);
-    if (ec == std::errc::result_out_of_range && std::memchr(p, '-', ptr - p) != nullptr &&
-        (std::memchr(p, 'e', ptr - p) != nullptr || std::memchr(p, 'E', ptr - p) != nullptr)) {
+    if (ec == std::errc::result_out_of_range && hasNegativeExponent(p, ptr)) {
         long double wide = 0.0L;
         std::from_chars(p, end, wide);
         if (std::fabs(wide) < 1.0L) {  // underflow, not overflow
@@ -161,28 +87,9 @@ bool ValueParser::readDoubleFromChars(double& out) {
             ec = std::errc{};
         }
     }
-    if (ec == std::errc::invalid_argument || (ptr < end && !Lexer::isDelimiter(*ptr))) {
-        expected("a number");
-        return false;
-    }
-    if (ec != std::errc{}) {
-        sink_.error(lexer_.locAt(start), "number " + quoted(start, ptr) + " is out of range for field '" +
-                                             std::string{fieldName_} + "' (" +
-                                             std::string{nodes::fieldTypeName(fieldType_)} + ")");
-        lexer_.setPosition(ptr);
-        return false;
-    }
-    lexer_.setPosition(ptr);
-    if (!std::isfinite(out)) {
-        sink_.error(lexer_.locAt(start), "non-finite number " + quoted(start, ptr) + " in field '" +
-                                             std::string{fieldName_} + "' (" +
-                                             std::string{nodes::fieldTypeName(fieldType_)} + ")");
-        return false;
-    }
-    return true;
+    return finish(ptr, end, ec, std::isfinite(out));
 }
 
-namespace {
 // Reads [+-]digits or [+-]0xHEX into a 64-bit value; `hex` tells which form it was.
 struct IntegerToken {
     std::int64_t value = 0;
@@ -216,7 +123,197 @@ IntegerToken readInteger(const char* p, const char* end) {
     t.value = negative ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
     return t;
 }
+
+bool int32FromToken(const IntegerToken& t, std::int32_t& out) {
+    // Hexadecimal values may use all 32 bits (0xFFFFFFFF is -1), as colours packed into SFInt32 do.
+    const std::int64_t low = std::numeric_limits<std::int32_t>::min();
+    const std::int64_t high = t.hex ? std::int64_t{0xFFFFFFFF} : std::numeric_limits<std::int32_t>::max();
+    if (t.overflow || t.value < low || t.value > high) return false;
+    out = static_cast<std::int32_t>(static_cast<std::uint32_t>(t.value));
+    return true;
+}
+
+// The fast paths of the element readers, straight on the text: each returns the end of what it
+// read, or nullptr when the general reader must decide (it then also reports any error).
+template <class T>
+    requires std::is_floating_point_v<T>
+const char* fastNumber(const char* p, const char* end, T& out) {
+    if (p < end && *p == '+') ++p;
+    return parseShortDecimal(p, end, out);
+}
+// Plain decimal digits without a leading zero, in range.
+const char* fastNumber(const char* p, const char* end, std::int32_t& out) {
+    const bool negative = p < end && *p == '-';
+    if (negative) ++p;
+    const char* digits = p;
+    std::uint64_t v = 0;
+    p = detail::readDigits(p, end, v);
+    if (p == digits || p - digits > 10 || (p < end && !Lexer::isDelimiter(*p)) || (digits[0] == '0' && p - digits > 1))
+        return nullptr;
+    const std::int64_t s = negative ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v);
+    if (s < std::numeric_limits<std::int32_t>::min() || s > std::numeric_limits<std::int32_t>::max()) return nullptr;
+    out = static_cast<std::int32_t>(s);
+    return p;
+}
+
+// Element types whose every component has a fast path.
+template <class T>
+constexpr bool kHasFastPath = std::is_same_v<T, std::int32_t> || std::is_same_v<T, float> ||
+                              std::is_same_v<T, double> || kComponents<T> > 0 || std::is_same_v<T, nodes::SFColor> ||
+                              std::is_same_v<T, nodes::SFColorRGBA> || std::is_same_v<T, nodes::Rotation> ||
+                              std::is_same_v<T, nodes::SFTime>;
+
+// The numbers an element of a fast-path type is made of, in storage order: the element is
+// exactly kCount numbers of type Number (checked below), so pieces of numbers fill it by memcpy.
+template <class T>
+struct Numbers {
+    using Number = T;
+    static constexpr std::size_t kCount = 1;
+};
+template <glm::length_t L, class S>
+struct Numbers<glm::vec<L, S>> {
+    using Number = S;
+    static constexpr std::size_t kCount = L;
+};
+template <>
+struct Numbers<nodes::SFTime> : Numbers<double> {};
+template <>
+struct Numbers<nodes::SFColor> : Numbers<glm::vec3> {};
+template <>
+struct Numbers<nodes::SFColorRGBA> : Numbers<glm::vec4> {};
+template <>
+struct Numbers<nodes::Rotation> : Numbers<glm::vec4> {};
+
+// One whole element, with the separators before each component (comments are left to the
+// lexer: '#' fails the number).
+template <class T>
+const char* fastElement(const char* p, const char* end, T& out) {
+    if constexpr (kComponents<T> > 0) {
+        for (int i = 0; i < kComponents<T> && p != nullptr; ++i) p = fastElement(p, end, out[i]);
+        return p;
+    } else if constexpr (std::is_same_v<T, nodes::SFColor>) {
+        return fastElement(p, end, out.rgb);
+    } else if constexpr (std::is_same_v<T, nodes::SFColorRGBA>) {
+        return fastElement(p, end, out.rgba);
+    } else if constexpr (std::is_same_v<T, nodes::Rotation>) {
+        p = fastElement(p, end, out.axis);
+        return p != nullptr ? fastElement(p, end, out.angle) : nullptr;
+    } else if constexpr (std::is_same_v<T, nodes::SFTime>) {
+        return fastElement(p, end, out.seconds);
+    } else {
+        while (p < end && character::is(*p, character::kSpace)) ++p;
+        return fastNumber(p, end, out);
+    }
+}
+
+// The chunks of a big value (ValueParser::readRestInParallel) hold nothing but valid numbers
+// and separators (no comment, no bracket); these read them as the element readers do, and
+// report nothing: anything else makes them give up (the serial readers then report it).
+
+// The number at `p` (not a separator); its end, or nullptr.
+template <class N>
+const char* readNumber(const char* p, const char* end, N& out) {
+    if (const char* next = fastNumber(p, end, out); next != nullptr) return next;
+    if constexpr (std::is_same_v<N, std::int32_t>) {
+        const IntegerToken t = readInteger(p, end);
+        return t.ok && int32FromToken(t, out) ? t.end : nullptr;
+    } else {
+        const Converted converted = convertReal(p, end, out);
+        return converted.status == Conversion::Ok ? converted.end : nullptr;
+    }
+}
+
+// Exactly `count` numbers in [p, end), stored one after the other from `out` on.
+template <class N>
+bool readNumbersInto(const char* p, const char* end, std::size_t count, unsigned char* out) {
+    for (std::size_t i = 0;; ++i) {
+        while (p < end && character::is(*p, character::kSpace)) ++p;
+        if (p == end) return i == count;
+        N value{};
+        if (i == count || (p = readNumber(p, end, value)) == nullptr) return false;
+        std::memcpy(out + i * sizeof(N), &value, sizeof(N));
+    }
+}
+
+// The separators of character::kSpace.
+bool isSeparatorByte(unsigned char c) { return c <= ' ' || c == ','; }
+
+// How many runs of anything but separators start in [p, p + n); one that starts at p counts
+// only when p[-1] is a separator (chunks of a big value start at a separator, or right after
+// a number: a run there is no number, and the parse that checks the count gives up). Expects:
+// p[-1] is readable. 16 bytes at a time in GCC/Clang vectors (12 GB/s here, against 0.6 GB/s
+// for the byte loop, which GCC 12 vectorizes badly), the tail byte by byte.
+
+std::size_t countTokens(const char* p, std::size_t n) {
+    using Bytes = unsigned char __attribute__((vector_size(16)));
+    std::size_t count = 0;
+    std::size_t i = 0;
+    while (i + 16 <= n) {
+        Bytes starts{};  // per lane, at most 255 blocks, so no lane wraps
+        for (int block = 0; block < 255 && i + 16 <= n; ++block, i += 16) {
+            Bytes here;
+            Bytes before;
+            std::memcpy(&here, p + i, 16);
+            std::memcpy(&before, p + i - 1, 16);
+            const auto separator = reinterpret_cast<Bytes>((here <= ' ') | (here == ','));
+            const auto separatorBefore = reinterpret_cast<Bytes>((before <= ' ') | (before == ','));
+            starts -= separatorBefore & ~separator;  // lanes are 0 or 0xFF: subtracting counts them
+        }
+        for (int lane = 0; lane < 16; ++lane) count += starts[lane];
+    }
+    for (; i < n; ++i)
+        count += isSeparatorByte(static_cast<unsigned char>((p + i)[-1])) && !isSeparatorByte(static_cast<unsigned char>(p[i]));
+    return count;
+}
+
 }  // namespace
+
+void ValueParser::setParallel(std::size_t minPieceBytes, std::size_t threads) {
+    BUMPVIEW_ASSERT(minPieceBytes > 0, "parser::ValueParser::setParallel(): pieces need at least one byte");
+    minPieceBytes_ = minPieceBytes;
+    threads_ = std::max<std::size_t>(threads, 1);
+}
+
+void ValueParser::expected(std::string_view what) {
+    sink_.error(lexer_.loc(), "expected " + std::string{what} + " for field '" + std::string{fieldName_} + "' (" +
+                                  std::string{nodes::fieldTypeName(fieldType_)} + "), found " +
+                                  lexer_.describeToken());
+}
+
+template <class T>
+bool ValueParser::readReal(T& out) {
+    lexer_.skipSpace();
+    const char* start = lexer_.position();
+    if (const char* next = fastNumber(start, lexer_.end(), out); next != nullptr) {
+        lexer_.setPosition(next);
+        return true;
+    }
+    const Converted converted = convertReal(start, lexer_.end(), out);
+    switch (converted.status) {
+        case Conversion::Ok:
+            lexer_.setPosition(converted.end);
+            return true;
+        case Conversion::NotANumber:
+            expected("a number");
+            return false;
+        case Conversion::OutOfRange:
+            sink_.error(lexer_.locAt(start), "number " + quoted(start, converted.end) + " is out of range for field '" +
+                                                 std::string{fieldName_} + "' (" +
+                                                 std::string{nodes::fieldTypeName(fieldType_)} + ")");
+            break;
+        case Conversion::NonFinite:
+            sink_.error(lexer_.locAt(start), "non-finite number " + quoted(start, converted.end) + " in field '" +
+                                                 std::string{fieldName_} + "' (" +
+                                                 std::string{nodes::fieldTypeName(fieldType_)} + ")");
+            break;
+    }
+    lexer_.setPosition(converted.end);
+    return false;
+}
+
+bool ValueParser::readFloat(float& out) { return readReal(out); }
+
+bool ValueParser::readDouble(double& out) { return readReal(out); }
 
 bool ValueParser::readInt32(std::int32_t& out) {
     lexer_.skipSpace();
@@ -232,16 +329,12 @@ bool ValueParser::readInt32(std::int32_t& out) {
         return false;
     }
     lexer_.setPosition(t.end);
-    // Hexadecimal values may use all 32 bits (0xFFFFFFFF is -1), as colours packed into SFInt32 do.
-    const std::int64_t low = std::numeric_limits<std::int32_t>::min();
-    const std::int64_t high = t.hex ? std::int64_t{0xFFFFFFFF} : std::numeric_limits<std::int32_t>::max();
-    if (t.overflow || t.value < low || t.value > high) {
+    if (!int32FromToken(t, out)) {
         sink_.error(lexer_.locAt(start), "integer " + quoted(start, t.end) + " is out of range for field '" +
                                              std::string{fieldName_} + "' (" +
                                              std::string{nodes::fieldTypeName(fieldType_)} + ")");
         return false;
     }
-    out = static_cast<std::int32_t>(static_cast<std::uint32_t>(t.value));
     return true;
 }
 
@@ -420,19 +513,130 @@ bool ValueParser::readMulti(std::vector<T>& out) {
         }
         out.push_back(std::move(value));
         lexer_.releaseConsumed();
-        if constexpr (std::is_arithmetic_v<T> || kComponents<T> > 0) {
+        if constexpr (std::is_same_v<T, bool> || kHasFastPath<T>) {
             // Reserve once from the density of the first values, so big arrays grow without copies.
             if (out.size() == 64) {
                 const char* here = lexer_.position();
+                const auto perValue = static_cast<double>(here - first) / 64.0;
+                if constexpr (!std::is_same_v<T, bool>) {
+                    // The rest up to the ']' on several threads; when that fails the loop goes on from here.
+                    if (const char* close = readRestInParallel(here, out); close != nullptr) {
+                        lexer_.setPosition(close);
+                        lexer_.releaseConsumed();
+                        continue;
+                    }
+                }
                 const void* close = std::memchr(here, ']', static_cast<std::size_t>(lexer_.end() - here));
                 const char* last = close != nullptr ? static_cast<const char*>(close) : lexer_.end();
-                const auto perValue = static_cast<double>(here - first) / 64.0;
                 const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
                 out.reserve(64 + estimate + estimate / 32 + 16);
                 if constexpr (!std::is_same_v<T, bool>) core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
             }
         }
     }
+}
+
+// Two passes over the rest of a big value, both on every thread. The first takes chunks of the
+// text in turn, each starting at a separator, and counts the numbers in each up to the first
+// ']'. With the counts known, the field gets its final size at once and the second pass takes
+// the chunks in turn again and parses each straight into its place. Chunks only read what the
+// serial reader reads, with the same functions (readNumber), and must hold exactly the counted
+// numbers, so the result is the serial one bit for bit. Anything else (a comment, a word, a number the
+// serial reader rejects, no ']') leaves `out` as it was and returns nullptr: the serial loop
+// goes on and reports exactly what it always did. Returns the ']' otherwise.
+template <class T>
+const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& out) {
+    using Number = typename Numbers<T>::Number;
+    constexpr std::size_t kCount = Numbers<T>::kCount;
+    static_assert(sizeof(T) == kCount * sizeof(Number) && std::is_trivially_copyable_v<T>);
+    const auto left = static_cast<std::size_t>(lexer_.end() - here);
+    // Small values (most of them) end within two pieces: one memchr, no thread.
+    if (threads_ < 2 || std::memchr(here, ']', std::min(left, 2 * minPieceBytes_)) != nullptr) return nullptr;
+
+    // Pass 1. Chunk c starts at the first separator in the minPieceBytes_ bytes from
+    // here + c * minPieceBytes_, or at the end of the text (a longer run without one is no list
+    // of numbers).
+    const std::size_t chunks = (left + minPieceBytes_ - 1) / minPieceBytes_;
+    const auto chunkBegin = [&](std::size_t chunk) -> const char* {
+        if (chunk == 0) return here;
+        if (chunk >= chunks) return lexer_.end();
+        const char* p = here + chunk * minPieceBytes_;
+        const char* limit = std::min(p + minPieceBytes_, lexer_.end());
+        while (p < limit && !character::is(*p, character::kSpace)) ++p;
+        return p < limit || limit == lexer_.end() ? p : nullptr;
+    };
+    constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+    std::atomic<std::size_t> nextChunk{0};
+    std::atomic<std::size_t> lastChunk{kNone};  // the first chunk holding a ']' or a run without separators
+    std::vector<std::size_t> counts(chunks, 0);
+    std::vector<const char*> begins(chunks + 1, nullptr);
+    std::vector<const char*> brackets(chunks, nullptr);
+    const std::size_t threads = std::min(threads_, chunks);
+    core::parallelRanges(threads, threads, [&](std::size_t, std::size_t, std::size_t) {
+        // Chunks are handed out in order and a thread stops only at chunks after a known last
+        // one, so every chunk before the last is counted by the time the threads are joined.
+        for (std::size_t chunk = nextChunk++; chunk < chunks && chunk < lastChunk.load(); chunk = nextChunk++) {
+            const char* begin = chunkBegin(chunk);
+            const char* end = chunkBegin(chunk + 1);
+            if (begin != nullptr && end != nullptr) {
+                const auto* bracket =
+                    static_cast<const char*>(std::memchr(begin, ']', static_cast<std::size_t>(end - begin)));
+                brackets[chunk] = bracket;
+                begins[chunk] = begin;
+                counts[chunk] = countTokens(begin, static_cast<std::size_t>((bracket != nullptr ? bracket : end) - begin));
+                if (bracket == nullptr) continue;
+            }
+            std::size_t known = lastChunk.load();
+            while (chunk < known && !lastChunk.compare_exchange_weak(known, chunk)) {
+            }
+        }
+    });
+    const std::size_t last = lastChunk.load();
+    if (last == kNone || brackets[last] == nullptr) return nullptr;
+    const char* close = brackets[last];
+    begins[last + 1] = close;
+    std::vector<std::size_t> firstIndex(last + 2, 0);  // of each chunk's first number
+    for (std::size_t chunk = 0; chunk <= last; ++chunk) firstIndex[chunk + 1] = firstIndex[chunk] + counts[chunk];
+    const std::size_t numbers = firstIndex[last + 1];
+    if (numbers % kCount != 0) return nullptr;
+
+    // Pass 2: the threads take the chunks in turn again (a thread that the machine's load holds
+    // back delays the value by one chunk, not by a fixed share) and write each from its first
+    // number's place on.
+    const std::size_t kept = out.size();
+    out.reserve(kept + numbers / kCount);
+    core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+    out.resize(kept + numbers / kCount);
+    auto* bytes = reinterpret_cast<unsigned char*>(out.data() + kept);
+    std::atomic<std::size_t> nextToRead{0};
+    std::atomic<bool> failed{false};
+    // The text before the first chunk not yet read is given back in steps of kReleaseStep, as
+    // the serial cursor does (one madvise per chunk cost a tenth of the load).
+    std::vector<char> read(last + 1, 0);
+    std::size_t unread = 0;
+    const char* released = here;
+    std::mutex releasing;
+    const std::size_t readers = std::min(threads_, last + 1);
+    core::parallelRanges(readers, readers, [&](std::size_t, std::size_t, std::size_t) {
+        for (std::size_t chunk = nextToRead++; chunk <= last && !failed.load(); chunk = nextToRead++) {
+            if (!readNumbersInto<Number>(begins[chunk], begins[chunk + 1], counts[chunk],
+                                         bytes + firstIndex[chunk] * sizeof(Number)))
+                failed = true;
+            const std::lock_guard lock{releasing};
+            read[chunk] = 1;
+            while (unread <= last && read[unread] != 0) ++unread;
+            if (begins[unread] - released >= Lexer::kReleaseStep) {
+                lexer_.releaseBetween(released, begins[unread]);
+                released = begins[unread];
+            }
+        }
+    });
+    if (failed) {
+        out.resize(kept);
+        return nullptr;
+    }
+    ++parallelValues_;
+    return close;
 }
 
 template <std::size_t I>
