@@ -1,3 +1,5 @@
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -78,11 +80,16 @@ void addConvertCommand(CLI::App& app) {
             options->keepUrls ? parser::UrlRebase{} : parser::UrlRebase{sources, scene->url(), options->output};
         std::string text = parser::writeScene(*scene, encoding, urls);
         if (gzip) text = parser::gzipCompress(text);
+        errno = 0;
         std::ofstream out(options->output, std::ios::binary);
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
-        out.close();
+        if (out) {
+            out.write(text.data(), static_cast<std::streamsize>(text.size()));
+            out.close();
+        }
         if (!out) {
-            std::cerr << "bumpview convert: cannot write '" << options->output << "'\n";
+            const int error = errno;
+            std::cerr << "bumpview convert: error: cannot write '" << options->output << "'"
+                      << (error != 0 ? std::string{": "} + std::strerror(error) : std::string{}) << '\n';
             throw CLI::RuntimeError(1);
         }
     });

@@ -31,6 +31,11 @@ set_tests_properties(bumpview_check_empty_folder PROPERTIES PASS_REGULAR_EXPRESS
 add_test(NAME bumpview_conform_missing_path COMMAND bumpview conform ${PROJECT_SOURCE_DIR}/no_such_world.wrl)
 set_tests_properties(bumpview_conform_missing_path PROPERTIES PASS_REGULAR_EXPRESSION
   "^bumpview conform: error: path '[^']*no_such_world\\.wrl' does not exist\n$")
+# An output that cannot be written is an error that says why.
+add_test(NAME bumpview_convert_unwritable COMMAND bumpview convert ${PROJECT_SOURCE_DIR}/tests/data/conform/stones.x3dv
+         -o ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder/stones.x3d)
+set_tests_properties(bumpview_convert_unwritable PROPERTIES PASS_REGULAR_EXPRESSION
+  "^bumpview convert: error: cannot write '[^']*no_such_folder/stones\\.x3d': No such file or directory\n$")
 # `convert` into another folder rewrites relative URLs (spec/nodes.md, "Conversion"): the output
 # finds its textures, EXTERNPROTO files and Inlines, which `check` would report missing.
 set(convert_urls ${CMAKE_CURRENT_BINARY_DIR}/convert_urls)
