@@ -67,7 +67,7 @@ void addCheckCommand(CLI::App& app) {
                 renderer.setWorld(world, sources);
             }
             errors = errors || diagnostics.hasErrors();
-            flushDiagnostics(diagnostics, sources);
+            flushDiagnostics("check", diagnostics, sources);
         }
         if (errors) throw CLI::RuntimeError(1);
     });

@@ -63,15 +63,24 @@ std::unique_ptr<platform::OsMesaContext> headlessContext(const char* command, in
     throw CLI::RuntimeError(1);
 }
 
-void flushDiagnostics(core::DiagnosticList& list, const core::SourceManager& sources) {
-    for (const core::Diagnostic& d : list.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
+std::string commandDiagnostic(const char* command, const core::Diagnostic& diagnostic,
+                              const core::SourceManager& sources) {
+    if (diagnostic.loc.valid()) return core::formatDiagnostic(diagnostic, sources);
+    return std::string{"bumpview "} + command + ": " + core::severityName(diagnostic.severity) + ": " +
+           diagnostic.message;
+}
+
+void flushDiagnostics(const char* command, core::DiagnosticList& list, const core::SourceManager& sources) {
+    for (const core::Diagnostic& d : list.all()) std::cerr << commandDiagnostic(command, d, sources) << '\n';
     list.clear();
 }
 
 int printUnlocatedDiagnostics(const char* command, const core::DiagnosticList& list) {
-    for (const core::Diagnostic& d : list.all())
-        std::cerr << "bumpview " << command << ": " << (d.severity == core::Severity::Error ? "error: " : "warning: ")
-                  << d.message << '\n';
+    const core::SourceManager none;
+    for (core::Diagnostic d : list.all()) {
+        d.loc = {};
+        std::cerr << commandDiagnostic(command, d, none) << '\n';
+    }
     return list.hasErrors() ? 1 : 0;
 }
 

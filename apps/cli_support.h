@@ -24,11 +24,16 @@ renderer::BumpMethod parseMethodOption(const std::string& name, bool commandTake
 std::unique_ptr<platform::OsMesaContext> headlessContext(const char* command, int width, int height,
                                                          renderer::GlInfo& info);
 
-/// Prints each diagnostic as `file:line:column: severity: message` on stderr and clears the list.
-void flushDiagnostics(core::DiagnosticList& list, const core::SourceManager& sources);
+/// A diagnostic as the command line prints it: `file:line:column: severity: message`, or
+/// "bumpview COMMAND: severity: message" when it has no source location (an output file, an
+/// image named on the command line: the path is in the message).
+std::string commandDiagnostic(const char* command, const core::Diagnostic& diagnostic,
+                              const core::SourceManager& sources);
 
-/// Prints diagnostics that have no source location (images named on the command line: the
-/// path is in the message) as "bumpview COMMAND: error: message". Returns 1 if any is an error.
+/// Prints each diagnostic (commandDiagnostic) on stderr and clears the list.
+void flushDiagnostics(const char* command, core::DiagnosticList& list, const core::SourceManager& sources);
+
+/// Prints diagnostics that have no source location as commandDiagnostic does. Returns 1 if any is an error.
 int printUnlocatedDiagnostics(const char* command, const core::DiagnosticList& list);
 
 /// "bumpview COMMAND: message..." on stderr, only when stderr is a terminal.

@@ -75,7 +75,7 @@ void addConformCommand(CLI::App& app) {
         const std::vector<conform::WorldFile> worlds = conform::findWorlds(paths, found);
         const bool badPaths = printUnlocatedDiagnostics("conform", found) != 0;
         if (badPaths || diagnostics.hasErrors()) {
-            flushDiagnostics(diagnostics, sources);
+            flushDiagnostics("conform", diagnostics, sources);
             throw CLI::RuntimeError(2);
         }
         if (worlds.empty()) {
@@ -113,7 +113,7 @@ void addConformCommand(CLI::App& app) {
             std::cout << "report: " << (std::filesystem::path(options->report) / "index.html").string() << '\n';
         if (!options->junit.empty()) conform::writeJunitReport(summary, options->junit, diagnostics);
         const bool errors = diagnostics.hasErrors();
-        flushDiagnostics(diagnostics, sources);
+        flushDiagnostics("conform", diagnostics, sources);
         if (errors || !summary.allPassed()) throw CLI::RuntimeError(1);
     });
 }

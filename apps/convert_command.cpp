@@ -71,7 +71,7 @@ void addConvertCommand(CLI::App& app) {
             bake.method = method;
             renderer::bakeGeometryInto(*scene, bake, diagnostics);
         }
-        for (const core::Diagnostic& d : diagnostics.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
+        for (const core::Diagnostic& d : diagnostics.all()) std::cerr << commandDiagnostic("convert", d, sources) << '\n';
         if (diagnostics.hasErrors()) {
             std::cerr << "bumpview convert: '" << options->input << "' has errors; nothing written\n";
             throw CLI::RuntimeError(1);

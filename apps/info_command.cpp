@@ -160,7 +160,7 @@ void addInfoCommand(CLI::App& app) {
         core::SourceManager sources;
         core::DiagnosticList diagnostics;
         const auto scene = parser::loadFile(options->file, sources, diagnostics);
-        for (const core::Diagnostic& d : diagnostics.all()) std::cerr << core::formatDiagnostic(d, sources) << '\n';
+        for (const core::Diagnostic& d : diagnostics.all()) std::cerr << commandDiagnostic("info", d, sources) << '\n';
         const nlohmann::json info = summarize(*scene);
         if (options->json) std::cout << info.dump(2) << "\n";
         else printText(info);

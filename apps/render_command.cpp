@@ -93,7 +93,7 @@ void addRenderCommand(CLI::App& app) {
         const scene::WorldView world = scene::buildWorldView(*scene, diagnostics);
         const double sceneMs = millisecondsSince(sceneStart);
         bool failed = diagnostics.hasErrors();
-        flushDiagnostics(diagnostics, sources);
+        flushDiagnostics("render", diagnostics, sources);
 
         int viewpointIndex = world.viewpoints.empty() ? -1 : 0;
         if (!options->viewpoint.empty()) {
@@ -134,11 +134,11 @@ void addRenderCommand(CLI::App& app) {
                                    {"within_bound", choice.withinBound}});
         }
         failed = failed || diagnostics.hasErrors();
-        flushDiagnostics(diagnostics, sources);
+        flushDiagnostics("render", diagnostics, sources);
 
         if (!imaging::savePng(imaging::imageFromRgba8(render.rgba, width, height, 4), options->output, diagnostics))
             failed = true;
-        flushDiagnostics(diagnostics, sources);
+        flushDiagnostics("render", diagnostics, sources);
 
         if (options->stats) {
             const nlohmann::json gpuBytes = {

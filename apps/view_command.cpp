@@ -83,7 +83,7 @@ void addViewCommand(CLI::App& app) {
         progress("view", "loading " + options->world);
         std::unique_ptr<nodes::Scene> scene = parser::loadFile(options->world, sources, diagnostics);
         const scene::WorldView world = scene::buildWorldView(*scene, diagnostics);
-        flushDiagnostics(diagnostics, sources);
+        flushDiagnostics("view", diagnostics, sources);
         int viewpointIndex = world.viewpoints.empty() ? -1 : 0;
         if (!options->viewpoint.empty()) {
             viewpointIndex = renderer::findViewpoint(world, options->viewpoint);
@@ -112,7 +112,7 @@ void addViewCommand(CLI::App& app) {
             renderer::Renderer renderer(diagnostics, rendererOptions);
             progress("view", "preparing " + std::to_string(world.shapes.size()) + " shapes");
             renderer.setWorld(world, sources);
-            flushDiagnostics(diagnostics, sources);
+            flushDiagnostics("view", diagnostics, sources);
 
             const glm::vec3 center = world.bounds.empty() ? glm::vec3(0.0f) : (world.bounds.min + world.bounds.max) * 0.5f;
             const float size = world.bounds.empty() ? 1.0f : glm::length(world.bounds.max - world.bounds.min);
@@ -145,7 +145,7 @@ void addViewCommand(CLI::App& app) {
                 renderer::bindDefaultFramebuffer();
                 const std::vector<std::uint8_t> pixels = renderer::readFramebufferRgba8(fbWidth, fbHeight);
                 if (savePixels(pixels, fbWidth, fbHeight, path, diagnostics)) std::cerr << "bumpview view: wrote " << path << '\n';
-                flushDiagnostics(diagnostics, sources);
+                flushDiagnostics("view", diagnostics, sources);
             };
             while (!window->shouldClose()) {
                 for (const platform::WindowEvent& event : window->pollEvents()) {
@@ -190,7 +190,7 @@ void addViewCommand(CLI::App& app) {
                                 const int count = static_cast<int>(methods.size());
                                 methodIndex = ((methodIndex + (shift ? -1 : 1)) % count + count) % count;
                                 renderer.setMethod(methods[static_cast<std::size_t>(methodIndex)]);
-                                flushDiagnostics(diagnostics, sources);
+                                flushDiagnostics("view", diagnostics, sources);
                                 break;
                             }
                             case 'I': lightRotation = glm::angleAxis(-0.1f, glm::vec3(1, 0, 0)) * lightRotation; break;
@@ -247,7 +247,7 @@ void addViewCommand(CLI::App& app) {
                     overlay.setImage(panel);
                     window->setTitle("bumpview — " + options->world + " — " +
                                      method + " — " + timing);
-                    flushDiagnostics(diagnostics, sources);
+                    flushDiagnostics("view", diagnostics, sources);
                     frameMsSum = 0.0;
                     framesSummed = 0;
                     overlayDue = Clock::now() + std::chrono::milliseconds(500);
@@ -259,7 +259,7 @@ void addViewCommand(CLI::App& app) {
                 if (last) window->requestClose();
             }
             failed = diagnostics.hasErrors();
-            flushDiagnostics(diagnostics, sources);
+            flushDiagnostics("view", diagnostics, sources);
         }
         if (failed) throw CLI::RuntimeError(1);
     });

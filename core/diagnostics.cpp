@@ -27,10 +27,13 @@ void DiagnosticList::clear() {
     warningCount_ = 0;
 }
 
-std::string formatDiagnostic(const Diagnostic& diagnostic, const SourceManager& sources) {
+const char* severityName(Severity severity) {
     static constexpr const char* kNames[] = {"note", "warning", "error"};
-    return sources.describe(diagnostic.loc) + ": " + kNames[static_cast<int>(diagnostic.severity)] + ": " +
-           diagnostic.message;
+    return kNames[static_cast<int>(severity)];
+}
+
+std::string formatDiagnostic(const Diagnostic& diagnostic, const SourceManager& sources) {
+    return sources.describe(diagnostic.loc) + ": " + severityName(diagnostic.severity) + ": " + diagnostic.message;
 }
 
 std::size_t editDistance(std::string_view a, std::string_view b) {

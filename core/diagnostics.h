@@ -55,6 +55,9 @@ private:
     std::size_t warningCount_ = 0;
 };
 
+/// "note", "warning" or "error".
+const char* severityName(Severity severity);
+
 /// "file:line:column: error|warning|note: message".
 std::string formatDiagnostic(const Diagnostic& diagnostic, const SourceManager& sources);
 

@@ -36,6 +36,12 @@ add_test(NAME bumpview_convert_unwritable COMMAND bumpview convert ${PROJECT_SOU
          -o ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder/stones.x3d)
 set_tests_properties(bumpview_convert_unwritable PROPERTIES PASS_REGULAR_EXPRESSION
   "^bumpview convert: error: cannot write '[^']*no_such_folder/stones\\.x3d': No such file or directory\n$")
+# A diagnostic without a source location (here the output image) is named after the command
+# (it printed as "<unknown>: error: ...").
+add_test(NAME bumpview_render_unwritable COMMAND bumpview render ${PROJECT_SOURCE_DIR}/tests/data/conform/stones.x3dv
+         --size 16x16 -o ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder/stones.png)
+set_tests_properties(bumpview_render_unwritable PROPERTIES PASS_REGULAR_EXPRESSION
+  "bumpview render: error: cannot write image '[^']*no_such_folder/stones\\.png': ")
 # `convert` into another folder rewrites relative URLs (spec/nodes.md, "Conversion"): the output
 # finds its textures, EXTERNPROTO files and Inlines, which `check` would report missing.
 set(convert_urls ${CMAKE_CURRENT_BINARY_DIR}/convert_urls)
