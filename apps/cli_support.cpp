@@ -32,6 +32,18 @@ void parseSizeOption(const std::string& text, int& width, int& height) {
         throw CLI::ValidationError("--size", "expected WxH with positive sizes up to 16384, got '" + text + "'");
 }
 
+void addShadowOption(CLI::App& command, std::string& value) {
+    command.add_option("--shadow", value,
+                       "how steep-shadow decides shadow: horizon (precomputed horizon map, 2 fetches per light) or "
+                       "march (8-24 height fetches towards each light)")
+        ->capture_default_str();
+}
+
+renderer::ShadowMethod parseShadowOption(const std::string& value) {
+    if (const std::optional<renderer::ShadowMethod> method = renderer::shadowMethodFromName(value)) return *method;
+    throw CLI::ValidationError("--shadow", "unknown shadow method '" + value + "' (horizon or march)");
+}
+
 renderer::BumpMethod parseMethodOption(const std::string& name, bool commandTakesAuto) {
     if (const std::optional<renderer::BumpMethod> method = renderer::bumpMethodFromName(name)) {
         if (!renderer::isImplemented(*method))

@@ -7,6 +7,11 @@
 #include "platform/osmesa_context.h"
 #include "renderer/gl_loader.h"
 #include "renderer/shader_key.h"
+#include "renderer/technique_options.h"
+
+namespace CLI {
+class App;
+}
 
 namespace bumpview {
 /// Parses the --size option's "WIDTHxHEIGHT" (decimal digits only, each side 1..16384);
@@ -17,6 +22,11 @@ void parseSizeOption(const std::string& text, int& width, int& height);
 /// for an unknown name (with the closest name and the list; `auto` is listed where the
 /// command takes it, but handled by the caller) or a technique not implemented.
 renderer::BumpMethod parseMethodOption(const std::string& name, bool commandTakesAuto);
+
+/// Adds --shadow (how steep-shadow shadows, spec/techniques.md) to `command`, stored in `value`.
+void addShadowOption(CLI::App& command, std::string& value);
+/// The ShadowMethod a --shadow value names; throws CLI::ValidationError for an unknown one.
+renderer::ShadowMethod parseShadowOption(const std::string& value);
 
 /// A current headless (OSMesa) context of `width` x `height` with OpenGL loaded (`info`
 /// describes it). Prints "bumpview COMMAND: error: reason" and throws CLI::RuntimeError(1)

@@ -39,6 +39,7 @@ void addRenderCommand(CLI::App& app) {
         std::string viewpoint;
         std::string method = "none";
         std::string embossVariant = "modulate3";
+        std::string shadow = "horizon";
         int frames = 1;
         bool stats = false;
         bool flipGreen = false;
@@ -68,6 +69,7 @@ void addRenderCommand(CLI::App& app) {
     command->add_option("--emboss-variant", options->embossVariant,
                         "emboss combiner set-up: modulate3, modulate2-blend or add (spec/techniques.md)")
         ->capture_default_str();
+    addShadowOption(*command, options->shadow);
     command->add_option("--frames", options->frames, "frames to draw (the last one is written)")
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
@@ -82,6 +84,7 @@ void addRenderCommand(CLI::App& app) {
             renderer::embossVariantFromName(options->embossVariant);
         if (!embossVariant)
             throw CLI::ValidationError("--emboss-variant", "unknown emboss variant '" + options->embossVariant + "'");
+        const renderer::ShadowMethod shadow = parseShadowOption(options->shadow);
 
         core::SourceManager sources;
         core::DiagnosticList diagnostics;
@@ -109,6 +112,7 @@ void addRenderCommand(CLI::App& app) {
         renderer::RendererOptions rendererOptions;
         rendererOptions.method = method;
         rendererOptions.technique.embossVariant = *embossVariant;
+        rendererOptions.technique.shadowMethod = shadow;
         rendererOptions.flipGreen = options->flipGreen;
         // Auto: the renderer picks per shape and frame (spec/tradeoff.md "Auto").
         if (automatic) rendererOptions.autoMaxError = options->maxError;

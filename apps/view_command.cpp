@@ -51,6 +51,7 @@ void addViewCommand(CLI::App& app) {
         int frames = 0;
         std::string screenshot;
         bool flipGreen = false;
+        std::string shadow = "horizon";
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand("view", std::string("Show a world in a window (GLFW). ") + kHelp);
@@ -67,6 +68,7 @@ void addViewCommand(CLI::App& app) {
         ->check(CLI::Range(0, 100000000));
     command->add_flag("--flip-green", options->flipGreen,
                       "read normal maps as DirectX-style (green = down): negate n.y (spec/extension.md)");
+    addShadowOption(*command, options->shadow);
     command->add_option("--screenshot", options->screenshot, "write the last frame to this PNG when closing");
     command->callback([options] {
         int width = 0, height = 0;
@@ -74,6 +76,7 @@ void addViewCommand(CLI::App& app) {
         const bool automatic = options->method == "auto";
         const renderer::BumpMethod requested =
             automatic ? renderer::BumpMethod::Normal : parseMethodOption(options->method, true);
+        const renderer::ShadowMethod shadow = parseShadowOption(options->shadow);
         std::vector<renderer::BumpMethod> methods;
         for (renderer::BumpMethod m : renderer::allBumpMethods())
             if (renderer::isImplemented(m)) methods.push_back(m);
@@ -107,6 +110,7 @@ void addViewCommand(CLI::App& app) {
             renderer::RendererOptions rendererOptions;
             rendererOptions.method = requested;
             rendererOptions.flipGreen = options->flipGreen;
+            rendererOptions.technique.shadowMethod = shadow;
             // Auto: the renderer picks per shape and frame from the view (spec/tradeoff.md "Auto"); M leaves it.
             if (automatic) rendererOptions.autoMaxError = options->maxError;
             renderer::Renderer renderer(diagnostics, rendererOptions);

@@ -10,6 +10,7 @@ add_library(bumpview_imaging
   contact_sheet.cpp
   font.cpp
   height_map.cpp
+  horizon.cpp
   image.cpp
   image_io.cpp
   normal_map.cpp

@@ -89,6 +89,9 @@ std::optional<AutoMethodTable> AutoMethodTable::fromCsv(std::string_view text) {
             return i < fields.size() ? fields[i] : std::string_view{};
         };
         if (field("uv_err_p95").empty()) continue;
+        // steep-shadow's rows of the classic light march: auto chooses among the default
+        // (horizon) ones, whose view march is the same and whose taps are fewer.
+        if (column.count("shadow") && field("shadow") == "march") continue;
         const std::optional<BumpMethod> method = bumpMethodFromName(field("method"));
         if (!method) return std::nullopt;
         MeasuredConfig row;

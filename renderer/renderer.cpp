@@ -51,6 +51,7 @@ struct DrawItem {
     unsigned diffuseTexture = 0;
     unsigned normalMap = 0;
     unsigned heightMap = 0;
+    unsigned horizonMap = 0;  ///< Only for a technique that usesHorizonMap().
     int textureMode = 0;
     bool lit = true;
     bool transparent = false;
@@ -137,6 +138,9 @@ struct Renderer::Impl {
         return options.autoTable != nullptr ? *options.autoTable : AutoMethodTable::builtIn();
     }
     Technique* autoTechnique(BumpMethod method, float layerScale);
+    /// The horizon map of the shape's height field (the separate height map, else the normal
+    /// map's alpha), made the first time; 0 when that texture could not be loaded.
+    unsigned horizonMap(const scene::ShapeInstance& shape);
     void chooseAutoTechniques(const Camera& camera);
 
     std::vector<StageSource> stageSources(ProgramKind kind, const Technique* forTechnique) const {
@@ -307,6 +311,7 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
                 item.heightMap = heightMap->texture.id();
             }
             item.technique = technique.get();
+            if (technique->usesHorizonMap()) item.horizonMap = horizonMap(shape);
             item.fixedFunction = !technique->key(shape, key);
             item.autoSelect = options.autoMaxError.has_value() && !item.fixedFunction;
         }
@@ -334,6 +339,14 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     item.key = key;
     if (!item.fixedFunction) item.program = program(key, item.technique);
     return item;
+}
+
+unsigned Renderer::Impl::horizonMap(const scene::ShapeInstance& shape) {
+    // As the program reads heights: a separate height map that loaded, else the normal map's alpha.
+    const bool separate = shape.bump.heightMap != nullptr && textures->get(*shape.bump.heightMap, statistics).ok();
+    const GpuTexture& horizon = separate ? textures->horizon(*shape.bump.heightMap, statistics)
+                                         : textures->horizon(*shape.bump.normalMap, statistics, TextureRole::NormalMap);
+    return horizon.texture.id();
 }
 
 Technique* Renderer::Impl::autoTechnique(BumpMethod method, float layerScale) {
@@ -368,6 +381,7 @@ void Renderer::Impl::chooseAutoTechniques(const Camera& camera) {
         key.techniqueBits = 0;
         chosen->key(shape, key);
         item.technique = chosen;
+        if (chosen->usesHorizonMap() && item.horizonMap == 0) item.horizonMap = horizonMap(shape);
         item.key = key;
         item.program = program(key, chosen);
     }
@@ -491,6 +505,7 @@ void Renderer::Impl::drawItem(const DrawItem& item, const glm::dmat4& eyeFromWor
     context.textureMode = item.textureMode;
     context.diffuseSet = item.key.diffuseSet;
     context.statistics = &statistics;
+    context.horizonMap = item.horizonMap;
 
     if (item.fixedFunction) {
         glUseProgram(0);

@@ -13,7 +13,7 @@ std::unique_ptr<Technique> makeTechniqueWithDefaults(BumpMethod method, const Te
         case BumpMethod::Parallax: return makeParallaxTechnique();
         case BumpMethod::ParallaxLimited: return makeParallaxLimitedTechnique();
         case BumpMethod::Steep: return makeSteepTechnique();
-        case BumpMethod::SteepShadow: return makeSteepShadowTechnique();
+        case BumpMethod::SteepShadow: return makeSteepShadowTechnique(options);
         case BumpMethod::Relief: return makeReliefTechnique();
         case BumpMethod::CastleSteep: return makeCastleSteepTechnique();
         case BumpMethod::Emboss: return makeEmbossTechnique(options);

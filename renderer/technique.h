@@ -94,6 +94,9 @@ struct DrawContext {
     int textureMode = 0;               ///< Channels of the colour texture (0 none, 1-4), as the shaders' textureMode.
     std::uint8_t diffuseSet = 0;       ///< Texture-coordinate set of the colour texture.
     Statistics* statistics = nullptr;  ///< The renderer's counters, for work a technique does while drawing.
+    /// The height field's horizon map (TextureCache::horizon), for a technique whose
+    /// usesHorizonMap() is true; 0 otherwise.
+    unsigned horizonMap = 0;
 
     /// An RGB(A) colour texture takes the place of the diffuse colour (VRML 2.0 / X3D 3), instead
     /// of multiplying it (X3D 4): spec/rendering.md "Colours and textures".
@@ -140,6 +143,10 @@ public:
     /// the plain path's fields set and bump = method(), normalMap/heightMap/tangents/bumpSet
     /// filled in from the shape. Fixed-function techniques return false.
     virtual bool key(const scene::ShapeInstance& shape, ShaderKey& key) const = 0;
+
+    /// Whether bind() needs DrawContext::horizonMap: the renderer then makes the horizon map
+    /// of the shape's height field (once per map) and passes it.
+    virtual bool usesHorizonMap() const { return false; }
 
     /// GLSL inserted at //@BUMP_HOOKS in the vertex and fragment surface shaders.
     /// Empty: the defaults (no vertex work; the "none" fragment hooks).

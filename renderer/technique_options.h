@@ -13,6 +13,18 @@ enum class EmbossVariant : std::uint8_t {
     Add,             ///< "add": colour + brightening (Castle demo's "hack" columns).
 };
 
+/// How `steep-shadow` decides whether the light reaches the point the view march found
+/// (spec/techniques.md, "steep-shadow").
+enum class ShadowMethod : std::uint8_t {
+    Horizon,  ///< "horizon": the height field's precomputed horizon in 8 directions, two fetches per light.
+    March,    ///< "march": McGuire & McGuire's march of 8-24 height fetches towards each light.
+};
+
+/// The exact --shadow spelling, e.g. "horizon".
+std::string_view shadowMethodName(ShadowMethod method);
+/// Parses a --shadow spelling; nullopt when unknown.
+std::optional<ShadowMethod> shadowMethodFromName(std::string_view name);
+
 /// The exact --emboss-variant spelling, e.g. "modulate2-blend".
 std::string_view embossVariantName(EmbossVariant variant);
 /// Parses an --emboss-variant spelling; nullopt when unknown.
@@ -27,6 +39,7 @@ struct TechniqueOptions {
     /// relief: view and shadow layers; spec/techniques.md "Layer scale"), for the trade-off
     /// bench's step sweep. 1 = the documented counts; results stay clamped to [1, 64].
     float layerScale = 1.0f;
+    ShadowMethod shadowMethod = ShadowMethod::Horizon;
 };
 
 }  // namespace bumpview::renderer

@@ -1,16 +1,28 @@
-// "steep-shadow": "steep" plus self-shadowing (McGuire & McGuire 2005, §4). From the
-// point the view march found (uv*, surface height A* = A(uv*)) a second march goes
-// up towards each light, for every light that lights the shape (the renderer calls
-// bumpShadow per light with N·L > 0, with L in tangent space). With m steps,
-//   m = round(mix(24, 8, L.z)),  Δh = (1 − A*)/m,  Δuv = s·L.xy·Δh / max(L.z, 0.1),
-// the point is in shadow when some step i in 1..m−1 has A(uv* + i·Δuv) > A* + i·Δh
-// (step m is at the polygon, which nothing rises above). The factor (0 or 1)
-// multiplies that light's diffuse and specular only, never ambient or other lights;
-// Castle halves the whole colour when light 0 is blocked (REFERENCE.md §2.6).
-// L.z ≤ 0: the light is below the polygon's plane, so the surface itself blocks it
-// (factor 0). The light march reads the view march's mip level but keeps its m steps on a
-// minified surface (fewer lose shadow edges, spec/techniques.md). Taps: the steep taps, plus
-// at most m − 1 heights per lit light.
+// "steep-shadow": "steep" plus self-shadowing. From the point the view march found
+// (uv*, surface height A* = A(uv*)) the technique decides, for every light that lights the
+// shape (the renderer calls bumpShadow per light with N·L > 0, with L in tangent space),
+// whether the ray towards the light rises above the height field. With the slope of that ray
+// c/|L.xy| (c = max(L.z, 0.1), height per uv unit, heights scaled by s), a point at distance
+// d along it is blocked when A(uv* + d·L.xy/|L.xy|) > A* + d·c/(s·|L.xy|). Two ways
+// (TechniqueOptions::shadowMethod, spec/techniques.md "steep-shadow"):
+//  - horizon (default): the height field's horizon S_k, the steepest rise per level-0 texel
+//    to any texel ahead in direction k·45° (imaging/horizon.h), precomputed once per map and
+//    mip level into a two-layer RGBA8 array (√S stored; TextureCache::horizon). Blocked when
+//    s·|t|·S(φ) > c, t = L.xy in level-0 texels, φ its angle; S(φ) interpolates the two
+//    neighbouring directions with the weights that are exact for a straight wall,
+//    S(φ) = (S_k·sin(k₁ − φ) + S_k₁·sin(φ − k)) / sin 45°. Two fetches per lit light, at
+//    the view march's mip level.
+//  - march (McGuire & McGuire 2005, §4): m = round(mix(24, 8, L.z)) steps up from A*,
+//    Δh = (1 − A*)/m, Δuv = s·L.xy·Δh / c; blocked when some step i in 1..m−1 has
+//    A(uv* + i·Δuv) > A* + i·Δh (step m is at the polygon, which nothing rises above). It
+//    reads the view march's mip level but keeps its m steps on a minified surface (fewer
+//    lose shadow edges). At most m − 1 heights per lit light.
+// The factor (0 or 1) multiplies that light's diffuse and specular only, never ambient or
+// other lights; Castle halves the whole colour when light 0 is blocked (REFERENCE.md §2.6).
+// L.z ≤ 0: the light is below the polygon's plane, so the surface itself blocks it (factor 0).
+// techniqueBits: 1 = march.
+#include <string>
+
 #include "internal/height_technique.h"
 #include "internal/techniques.h"
 
@@ -18,7 +30,7 @@ namespace bumpview::renderer {
 
 namespace {
 
-constexpr std::string_view kFragmentHooks = R"glsl(
+constexpr std::string_view kViewHooks = R"glsl(
 float bumpHitHeight = 1.0;  // A at the uv the view march found
 
 vec2 bumpShiftedUV(BumpSurface s) {
@@ -28,6 +40,41 @@ vec2 bumpShiftedUV(BumpSurface s) {
     return hit.uv;
 }
 vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) { return bumpLastSampleNormal(s, uv); }
+)glsl";
+
+constexpr std::string_view kHorizonShadow = R"glsl(
+uniform sampler2DArray bumpHorizonMap;
+
+float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
+    float length2 = dot(lightTangent, lightTangent);
+    if (!(length2 > 1e-12)) return 1.0;
+    vec3 l = lightTangent * inversesqrt(length2);
+    if (l.z <= 0.0) return 0.0;
+    vec2 run = l.xy * bumpMapTexels;  // level-0 texels per unit of the light's uv run
+    float run2 = dot(run, run);
+    if (!(run2 > 0.0)) return 1.0;  // straight above: nothing rises over the point
+    // The quadrant q of the run's angle φ, and r = the run turned by −q·90° (unit, both ≥ 0):
+    // layer q holds directions 2q, 2q + 1, 2q + 2, i.e. r's angles 0°, 45°, 90°.
+    vec2 u = run * inversesqrt(run2);
+    float q;
+    vec2 r;
+    if (u.y >= 0.0) {
+        if (u.x > 0.0) { q = 0.0; r = u; } else { q = 1.0; r = vec2(u.y, -u.x); }
+    } else {
+        if (u.x < 0.0) { q = 2.0; r = -u; } else { q = 3.0; r = vec2(-u.y, u.x); }
+    }
+    ++bumpTaps;
+    vec3 e = textureLod(bumpHorizonMap, vec3(uv, q), bumpMarchLevel).rgb;
+    // S(φ) = (S_j·sin(φ_j+1 − φ) + S_j+1·sin(φ − φ_j)) / sin 45° for φ's neighbours j, j + 1:
+    // below 45° (r.x > r.y) sin(45° − φ) = (r.x − r.y)/√2 and sin φ = r.y, above it
+    // sin(90° − φ) = r.x and sin(φ − 45°) = (r.y − r.x)/√2. S = e² (the map stores √S).
+    vec3 w = vec3(max(r.x - r.y, 0.0), 1.41421356 * min(r.x, r.y), max(r.y - r.x, 0.0));
+    float slope = dot(e * e, w);
+    return bumpHeightScale * sqrt(run2) * slope > bumpClampedCosine(l) ? 0.0 : 1.0;
+}
+)glsl";
+
+constexpr std::string_view kMarchShadow = R"glsl(
 float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
     float length2 = dot(lightTangent, lightTangent);
     if (!(length2 > 1e-12)) return 1.0;
@@ -47,10 +94,45 @@ float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
 }
 )glsl";
 
+constexpr std::uint8_t kMarchBit = 1;
+
+class SteepShadowTechnique final : public HeightTechnique {
+public:
+    explicit SteepShadowTechnique(ShadowMethod shadow)
+        : HeightTechnique(BumpMethod::SteepShadow,
+                          std::string(kViewHooks) + std::string(shadow == ShadowMethod::March ? kMarchShadow : kHorizonShadow)),
+          shadow_{shadow} {}
+
+    bool key(const scene::ShapeInstance&, ShaderKey& key) const override {
+        if (shadow_ == ShadowMethod::March) key.techniqueBits |= kMarchBit;
+        return true;
+    }
+    bool usesHorizonMap() const override { return shadow_ == ShadowMethod::Horizon; }
+    void bind(const DrawContext& context) const override {
+        HeightTechnique::bind(context);
+        if (shadow_ != ShadowMethod::Horizon) return;
+        glBindTextureUnit(kFirstTechniqueUnit, context.horizonMap);
+        glUniform1i(context.program->uniform("bumpHorizonMap"), kFirstTechniqueUnit);
+    }
+
+private:
+    ShadowMethod shadow_;
+};
+
+constexpr std::string_view kShadowNames[] = {"horizon", "march"};
+
 }  // namespace
 
-std::unique_ptr<Technique> makeSteepShadowTechnique() {
-    return std::make_unique<HeightTechnique>(BumpMethod::SteepShadow, kFragmentHooks);
+std::string_view shadowMethodName(ShadowMethod method) { return kShadowNames[static_cast<std::size_t>(method)]; }
+
+std::optional<ShadowMethod> shadowMethodFromName(std::string_view name) {
+    for (std::size_t i = 0; i < std::size(kShadowNames); ++i)
+        if (kShadowNames[i] == name) return static_cast<ShadowMethod>(i);
+    return std::nullopt;
+}
+
+std::unique_ptr<Technique> makeSteepShadowTechnique(const TechniqueOptions& options) {
+    return std::make_unique<SteepShadowTechnique>(options.shadowMethod);
 }
 
 }  // namespace bumpview::renderer

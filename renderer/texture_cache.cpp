@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "core/parallel.h"
 #include "core/source_file.h"
+#include "imaging/horizon.h"
 #include "imaging/image_io.h"
 #include "internal/gl.h"
 #include "nodes/node.h"
@@ -235,6 +237,76 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
     result.height = texels.height;
     ++statistics.texturesUploaded;
     statistics.textureBytes += static_cast<std::uint64_t>(texels.bytes.size()) * 4u / 3u;
+    return result;
+}
+
+const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& statistics, TextureRole role) {
+    const Key key{&node, role == TextureRole::NormalMap};
+    auto found = horizons_.find(key);
+    if (found != horizons_.end()) return *found->second;
+    GpuTexture& result = *horizons_.emplace(key, std::make_unique<GpuTexture>()).first->second;
+    const GpuTexture& source = get(node, statistics, role);
+    if (!source.ok()) return result;
+
+    // The channel the programs read as height: a height map's red (every layout has it there),
+    // a normal map's alpha (a luminance-alpha texture keeps it in green, an RGB one reads 1).
+    std::size_t channel = 0;
+    if (role == TextureRole::NormalMap) channel = source.channels == 2 ? 1 : 3;
+    const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(source.width, source.height))));
+    // Lines wrap where the source repeats; any other mode (clamp, border, mirrored) ends them at
+    // the edge (spec/techniques.md "steep-shadow").
+    GLint wrapS = GL_REPEAT, wrapT = GL_REPEAT;
+    glGetTextureParameteriv(source.texture.id(), GL_TEXTURE_WRAP_S, &wrapS);
+    glGetTextureParameteriv(source.texture.id(), GL_TEXTURE_WRAP_T, &wrapT);
+    imaging::HorizonOptions options;
+    options.wrapX = wrapS == GL_REPEAT;
+    options.wrapY = wrapT == GL_REPEAT;
+    options.threads = core::hardwareThreads();
+    gl::Texture texture(GL_TEXTURE_2D_ARRAY);
+    const GLuint id = texture.id();
+    glTextureStorage3D(id, levels, GL_RGB8, source.width, source.height, 4);
+    std::vector<std::uint8_t> rgba;
+    std::vector<float> heights;
+    std::vector<std::uint8_t> layers;
+    std::uint64_t bytes = 0;
+    for (int level = 0; level < levels; ++level) {
+        const int width = std::max(1, source.width >> level);
+        const int height = std::max(1, source.height >> level);
+        const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+        rgba.resize(count * 4);
+        glGetTextureImage(source.texture.id(), level, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(rgba.size()),
+                          rgba.data());
+        heights.resize(count);
+        for (std::size_t i = 0; i < count; ++i) heights[i] = static_cast<float>(rgba[i * 4 + channel]) / 255.0f;
+        options.spacingX = static_cast<double>(source.width) / width;
+        options.spacingY = static_cast<double>(source.height) / height;
+        const std::vector<float> slopes = imaging::horizonSlopes(heights, width, height, options);
+        // Layer q, channel c: direction 2q + c (mod 8), so the three directions around each
+        // quadrant of angles are one texel.
+        layers.resize(count * 12);
+        for (std::size_t q = 0; q < 4; ++q) {
+            for (std::size_t c = 0; c < 3; ++c) {
+                const float* plane = &slopes[((2 * q + c) % 8) * count];
+                std::uint8_t* out = &layers[q * count * 3 + c];
+                for (std::size_t i = 0; i < count; ++i)
+                    out[i * 3] = static_cast<std::uint8_t>(std::sqrt(std::clamp(plane[i], 0.0f, 1.0f)) * 255.0f + 0.5f);
+            }
+        }
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTextureSubImage3D(id, level, 0, 0, 0, width, height, 4, GL_RGB, GL_UNSIGNED_BYTE, layers.data());
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        bytes += layers.size();
+    }
+    glTextureParameteri(id, GL_TEXTURE_WRAP_S, options.wrapX ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_T, options.wrapY ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    result.texture = std::move(texture);
+    result.channels = 4;
+    result.width = source.width;
+    result.height = source.height;
+    ++statistics.texturesUploaded;
+    statistics.textureBytes += bytes;
     return result;
 }
 

@@ -20,7 +20,8 @@ def load(path):
     groups = defaultdict(list)
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
-            name = row["method"] + ("/" + row["steps"] if row["steps"] else "")
+            method = row["method"] + (":march" if row.get("shadow") == "march" else "")
+            name = method + ("/" + row["steps"] if row["steps"] else "")
             groups[name].append(row)
     return groups
 

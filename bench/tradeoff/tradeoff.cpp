@@ -101,6 +101,7 @@ struct Config {
     int steps = 0;
     bool glsl = true;          ///< Has a program, hence uv output and counted taps.
     bool shadows = false;      ///< Its bumpShadow hook can return 0.
+    renderer::ShadowMethod shadow = renderer::ShadowMethod::Horizon;  ///< steep-shadow's, the "shadow" column.
 };
 
 int scaledLayers(int layers, float scale) {
@@ -118,6 +119,7 @@ std::vector<Config> sweepConfigs(bool quick) {
     for (float scale : layerScales) {
         out.push_back({BumpMethod::Steep, scale, scaledLayers(30, scale), true, false});
         out.push_back({BumpMethod::SteepShadow, scale, scaledLayers(30, scale), true, true});
+        out.push_back({BumpMethod::SteepShadow, scale, scaledLayers(30, scale), true, true, renderer::ShadowMethod::March});
         out.push_back({BumpMethod::Relief, scale, scaledLayers(24, scale), true, false});
     }
     out.push_back({BumpMethod::CastleSteep, 1.0f, 30, true, false});
@@ -372,6 +374,7 @@ double medianFrameMs(renderer::Renderer& r, const renderer::Camera& camera, int 
 
 struct Row {
     std::string method;
+    std::string shadow;  ///< steep-shadow's ShadowMethod name, empty for the other methods.
     int steps = 0;
     double angle = 0.0;
     double heightScale = 0.0;
@@ -446,10 +449,10 @@ void measure(const Config& config, FrameTruth& frame, const std::vector<float>& 
 
 bool writeCsv(const std::vector<Row>& rows, const std::filesystem::path& path) {
     std::ofstream out(path);
-    out << "method,steps,angle_deg,height_scale,heightmap,rmse,share_above,uv_err_mean,uv_err_p95,shadow_mismatch,"
+    out << "method,shadow,steps,angle_deg,height_scale,heightmap,rmse,share_above,uv_err_mean,uv_err_p95,shadow_mismatch,"
            "frame_ms,time_ratio,time_ratio_none,taps_per_pixel,pixels\n";
     for (const Row& r : rows) {
-        out << r.method << ',' << (r.steps ? std::to_string(r.steps) : "") << ',' << r.angle << ',' << r.heightScale
+        out << r.method << ',' << r.shadow << ',' << (r.steps ? std::to_string(r.steps) : "") << ',' << r.angle << ',' << r.heightScale
             << ',' << r.heightMap << ',' << r.rmse << ',' << r.shareAbove << ',' << formatOptional(r.uvMean) << ','
             << formatOptional(r.uvP95) << ',' << formatOptional(r.shadowMismatch) << ',' << r.frameMs << ','
             << r.timeRatio << ',' << r.timeRatioNone << ',' << r.taps << ',' << r.pixels << '\n';
@@ -457,7 +460,11 @@ bool writeCsv(const std::vector<Row>& rows, const std::filesystem::path& path) {
     return static_cast<bool>(out);
 }
 
-std::string configName(const Row& r) { return r.steps ? r.method + "/" + std::to_string(r.steps) : r.method; }
+/// "steep-shadow/30", and "steep-shadow:march/30" for the classic light march.
+std::string configName(const Row& r) {
+    const std::string method = r.shadow == "march" ? r.method + ":march" : r.method;
+    return r.steps ? method + "/" + std::to_string(r.steps) : method;
+}
 
 std::string fixed(double value, int digits) {
     std::ostringstream out;
@@ -709,6 +716,7 @@ bool runTradeoff(const TradeoffOptions& options, std::ostream& log) {
                 renderer::RendererOptions base;
                 base.method = config.method;
                 base.technique.layerScale = config.layerScale;
+                base.technique.shadowMethod = config.shadow;
                 renderer::Renderer colorRenderer(techniqueScene->diagnostics, base);
                 colorRenderer.setWorld(techniqueScene->world, techniqueScene->sources);
                 std::unique_ptr<renderer::Renderer> uvRenderer, tapRenderer;
@@ -725,6 +733,7 @@ bool runTradeoff(const TradeoffOptions& options, std::ostream& log) {
                 for (FrameTruth& frame : frames) {
                     Row row;
                     row.method = std::string(renderer::bumpMethodName(config.method));
+                    if (config.method == BumpMethod::SteepShadow) row.shadow = renderer::shadowMethodName(config.shadow);
                     row.steps = config.steps;
                     row.angle = frame.angle;
                     row.heightScale = scale;

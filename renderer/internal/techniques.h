@@ -13,7 +13,7 @@ std::unique_ptr<Technique> makeNormalTechnique();
 std::unique_ptr<Technique> makeParallaxTechnique();
 std::unique_ptr<Technique> makeParallaxLimitedTechnique();
 std::unique_ptr<Technique> makeSteepTechnique();
-std::unique_ptr<Technique> makeSteepShadowTechnique();
+std::unique_ptr<Technique> makeSteepShadowTechnique(const TechniqueOptions& options);
 std::unique_ptr<Technique> makeReliefTechnique();
 std::unique_ptr<Technique> makeCastleSteepTechnique();
 std::unique_ptr<Technique> makeEmbossTechnique(const TechniqueOptions& options);

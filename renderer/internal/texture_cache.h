@@ -47,7 +47,16 @@ public:
     /// Unsupported node types and images that cannot be loaded give a warning at the
     /// node and a GpuTexture with ok() false. Expects: a current context.
     const GpuTexture& get(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
+    /// The horizon map of the heights the height-field programs read from `node`'s texture
+    /// (get(node, role)): red for a height map (role Color), alpha for a normal map. A
+    /// GL_TEXTURE_2D_ARRAY of four RGB8 layers with the source's mip levels, each level computed
+    /// from that level's heights as the GPU holds them: layer q holds √S for directions 2q,
+    /// 2q + 1 and 2q + 2 (mod 8; imaging::horizonSlopes, S clamped to [0, 1]), so any angle's two
+    /// neighbouring directions are one fetch. Lines wrap along the axes the source repeats, and
+    /// end at the edges of the others. Made once per key; ok() false when the source texture is not.
+    const GpuTexture& horizon(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
     void clear() {
+        horizons_.clear();
         textures_.clear();
         texts_ = {};
     }
@@ -69,6 +78,7 @@ private:
     core::DiagnosticSink* sink_;
     bool flipGreen_;
     std::unordered_map<Key, std::unique_ptr<GpuTexture>, KeyHash> textures_;
+    std::unordered_map<Key, std::unique_ptr<GpuTexture>, KeyHash> horizons_;
     TextCache texts_;
 };
 

@@ -4,6 +4,7 @@ bumpview_add_test(imaging_tests
     contact_sheet_test.cpp
     font_test.cpp
     height_map_test.cpp
+    horizon_test.cpp
     image_io_test.cpp
     normal_map_test.cpp
     pattern_test.cpp

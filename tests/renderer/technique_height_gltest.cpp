@@ -110,6 +110,22 @@ RenderResult renderChecked(const std::string& text, int width, int height, BumpM
     return result;
 }
 
+/// renderChecked with steep-shadow and the given way of shadowing.
+RenderResult renderSteepShadow(const std::string& text, int size, renderer::ShadowMethod shadow) {
+    auto loaded = loadWorldString(text);
+    EXPECT_FALSE(loaded->diagnostics.hasErrors()) << loaded->messages();
+    renderer::RendererOptions options;
+    options.method = BumpMethod::SteepShadow;
+    options.technique.shadowMethod = shadow;
+    RenderResult result = renderWorld(*loaded, size, size, options);
+    EXPECT_EQ(result.glErrors, "");
+    EXPECT_EQ(result.statistics.programsFailed, 0u) << loaded->messages();
+    EXPECT_EQ(loaded->diagnostics.warningCount(), 0u) << loaded->messages();
+    return result;
+}
+
+constexpr renderer::ShadowMethod kShadowMethods[] = {renderer::ShadowMethod::Horizon, renderer::ShadowMethod::March};
+
 class HeightTechnique : public ::testing::TestWithParam<BumpMethod> {};
 
 // A flat normal map (128,128,255) with constant height 1 (alpha 255) is the polygon
@@ -291,26 +307,52 @@ constexpr int kWallLeft = 64 - 9;
 constexpr int kWallRight = 64 + 9;
 
 // Lit from +x at 45° (L = (0.71, 0, 0.71)), the wall's shadow covers s·L.x/L.z = 0.15 in
-// u on its −x side, about 15 pixels; the +x side and the wall's top stay lit.
+// u on its −x side, about 15 pixels; the +x side and the wall's top stay lit. Both ways of
+// shadowing; the map does not repeat, so the horizon must not see the wall round the back.
 TEST(SteepShadow, ShadowFallsOnTheSideAwayFromTheLight) {
     if (!ensureGlContext()) return;
     const std::string text = wallWorld("DirectionalLight { direction -1 0 -1 }\n");
     const RenderResult plain = renderChecked(text, kWallSize, kWallSize, BumpMethod::Steep);
-    const RenderResult shadowed = renderChecked(text, kWallSize, kWallSize, BumpMethod::SteepShadow);
-    const Rgba a{&plain.rgba8, kWallSize};
-    const Rgba b{&shadowed.rgba8, kWallSize};
-    int left = 0, right = 0, top = 0;
-    for (int x = 0; x < kWallSize; ++x) {
-        const bool dark = b.at(x, kWallRow, 0) + 40 < a.at(x, kWallRow, 0);
-        if (!dark) continue;
-        if (x < kWallLeft - 1) ++left;
-        else if (x > kWallRight + 1) ++right;
-        else if (x > kWallLeft + 1 && x < kWallRight - 1) ++top;
+    for (const renderer::ShadowMethod shadow : kShadowMethods) {
+        SCOPED_TRACE(std::string(renderer::shadowMethodName(shadow)));
+        const RenderResult shadowed = renderSteepShadow(text, kWallSize, shadow);
+        const Rgba a{&plain.rgba8, kWallSize};
+        const Rgba b{&shadowed.rgba8, kWallSize};
+        int left = 0, right = 0, top = 0;
+        for (int x = 0; x < kWallSize; ++x) {
+            const bool dark = b.at(x, kWallRow, 0) + 40 < a.at(x, kWallRow, 0);
+            if (!dark) continue;
+            if (x < kWallLeft - 1) ++left;
+            else if (x > kWallRight + 1) ++right;
+            else if (x > kWallLeft + 1 && x < kWallRight - 1) ++top;
+        }
+        EXPECT_GE(left, 10);
+        EXPECT_LE(left, 20);
+        EXPECT_EQ(right, 0);
+        EXPECT_EQ(top, 0);
     }
-    EXPECT_GE(left, 10);
-    EXPECT_LE(left, 20);
-    EXPECT_EQ(right, 0);
-    EXPECT_EQ(top, 0);
+}
+
+// The horizon's shadow edge is where the wall's top edge hides the light: from a floor point
+// at distance d (in u) left of the wall's top (texel centre 20, u = 0.427), the light is
+// blocked while d < s·L.x/L.z. With the light at 60° from the normal (L.x/L.z = √3) that is
+// 0.15·√3 = 0.26 in u: 27 pixels at the polygon, 24 on the floor 0.3 units farther from the
+// camera (×3/3.3), of which the 2 at the wall's bilinear ramp are not counted. About 22, so
+// longer than the 10-20 at 45°, and the march draws the same edge.
+TEST(SteepShadow, HorizonShadowLengthFollowsTheLightsElevation) {
+    if (!ensureGlContext()) return;
+    const std::string text = wallWorld("DirectionalLight { direction -0.8660254 0 -0.5 }\n");
+    const RenderResult plain = renderChecked(text, kWallSize, kWallSize, BumpMethod::Steep);
+    int lengths[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+        const RenderResult shadowed = renderSteepShadow(text, kWallSize, kShadowMethods[i]);
+        const Rgba a{&plain.rgba8, kWallSize};
+        const Rgba b{&shadowed.rgba8, kWallSize};
+        for (int x = 0; x < kWallLeft - 1; ++x) lengths[i] += b.at(x, kWallRow, 0) + 40 < a.at(x, kWallRow, 0) ? 1 : 0;
+    }
+    EXPECT_GE(lengths[0], 20);
+    EXPECT_LE(lengths[0], 25);
+    EXPECT_LE(std::abs(lengths[0] - lengths[1]), 2) << "horizon " << lengths[0] << " px, march " << lengths[1] << " px";
 }
 
 // Two lights, from +x and from −x, each with ambient 0.4: where the wall blocks one
@@ -326,20 +368,23 @@ TEST(SteepShadow, ShadowRemovesOnlyThatLightsDiffuse) {
             << "DirectionalLight { direction 1 0 -1 ambientIntensity 0.4 intensity " << fromMinusIntensity << " }\n";
         return out.str();
     };
-    const RenderResult both = renderChecked(wallWorld(lights(0.5f, 0.5f)), kWallSize, kWallSize, BumpMethod::SteepShadow);
-    const RenderResult withoutPlus = renderChecked(wallWorld(lights(0.0f, 0.5f)), kWallSize, kWallSize, BumpMethod::Steep);
-    const RenderResult withoutMinus = renderChecked(wallWorld(lights(0.5f, 0.0f)), kWallSize, kWallSize, BumpMethod::Steep);
-    const Rgba all{&both.rgba8, kWallSize};
-    const Rgba plusOff{&withoutPlus.rgba8, kWallSize};
-    const Rgba minusOff{&withoutMinus.rgba8, kWallSize};
-    // Well inside the two shadows (4 to 10 pixels from the wall).
-    for (int d = 4; d <= 10; ++d) {
-        SCOPED_TRACE(d);
-        const int xl = kWallLeft - d;
-        const int xr = kWallRight + d;
-        EXPECT_LE(std::abs(all.at(xl, kWallRow, 0) - plusOff.at(xl, kWallRow, 0)), 2);
-        EXPECT_LE(std::abs(all.at(xr, kWallRow, 0) - minusOff.at(xr, kWallRow, 0)), 2);
-        EXPECT_GT(all.at(xl, kWallRow, 0), 100) << "the other light and the ambient must remain";
+    for (const renderer::ShadowMethod shadow : kShadowMethods) {
+        SCOPED_TRACE(std::string(renderer::shadowMethodName(shadow)));
+        const RenderResult both = renderSteepShadow(wallWorld(lights(0.5f, 0.5f)), kWallSize, shadow);
+        const RenderResult withoutPlus = renderChecked(wallWorld(lights(0.0f, 0.5f)), kWallSize, kWallSize, BumpMethod::Steep);
+        const RenderResult withoutMinus = renderChecked(wallWorld(lights(0.5f, 0.0f)), kWallSize, kWallSize, BumpMethod::Steep);
+        const Rgba all{&both.rgba8, kWallSize};
+        const Rgba plusOff{&withoutPlus.rgba8, kWallSize};
+        const Rgba minusOff{&withoutMinus.rgba8, kWallSize};
+        // Well inside the two shadows (4 to 10 pixels from the wall).
+        for (int d = 4; d <= 10; ++d) {
+            SCOPED_TRACE(d);
+            const int xl = kWallLeft - d;
+            const int xr = kWallRight + d;
+            EXPECT_LE(std::abs(all.at(xl, kWallRow, 0) - plusOff.at(xl, kWallRow, 0)), 2);
+            EXPECT_LE(std::abs(all.at(xr, kWallRow, 0) - minusOff.at(xr, kWallRow, 0)), 2);
+            EXPECT_GT(all.at(xl, kWallRow, 0), 100) << "the other light and the ambient must remain";
+        }
     }
 }
 
@@ -349,7 +394,8 @@ TEST(SteepShadow, ShadowRemovesOnlyThatLightsDiffuse) {
 // A = 0 head-on: steep marches all round(mix(30, 10, 1)) = 10 layers (11 heights),
 // relief takes parallax's guess from the entry without a step (the shift is nil at the
 // centre, far within half a pixel, so the entry's texel also gives the normal: no fetch),
-// steep-shadow adds round(mix(24, 8, 1)) − 1 = 7 shadow steps, castle-steep's float steps end
+// steep-shadow's march adds round(mix(24, 8, 1)) − 1 = 7 shadow steps and its horizon none (a
+// light straight above blocks nothing, so the horizon is not read), castle-steep's float steps end
 // after 10 or 11 decrements. The steep family and relief read the normal from the height
 // texel at their result (no normal fetch; at A = 1 that is the entry); castle-steep, like
 // Castle, fetches the normal at the unshifted uv.
@@ -358,6 +404,7 @@ struct TapCase {
     int atPolygon;
     int deepMin;
     int deepMax;
+    renderer::ShadowMethod shadow = renderer::ShadowMethod::Horizon;
 };
 
 TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
@@ -365,13 +412,15 @@ TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
     constexpr TapCase kCases[] = {
         {BumpMethod::None, 1, 1, 1},         {BumpMethod::Normal, 2, 2, 2},
         {BumpMethod::Parallax, 3, 3, 3},     {BumpMethod::ParallaxLimited, 3, 3, 3},
-        {BumpMethod::Steep, 2, 12, 12},      {BumpMethod::SteepShadow, 2, 19, 19},
+        {BumpMethod::Steep, 2, 12, 12},      {BumpMethod::SteepShadow, 2, 12, 12},
+        {BumpMethod::SteepShadow, 2, 19, 19, renderer::ShadowMethod::March},
         {BumpMethod::Relief, 2, 2, 2},       {BumpMethod::CastleSteep, 3, 13, 14},
     };
     constexpr int kSize = 32;
     for (const TapCase& c : kCases) {
         for (const char* alpha : {"ff", "00"}) {
-            SCOPED_TRACE(std::string(renderer::bumpMethodName(c.method)) + " alpha " + alpha);
+            SCOPED_TRACE(std::string(renderer::bumpMethodName(c.method)) + " " +
+                         std::string(renderer::shadowMethodName(c.shadow)) + " alpha " + alpha);
             Quad quad;
             quad.color = "PixelTexture { image 1 1 3 0xffffff }";
             quad.normalMap = std::string("PixelTexture { image 1 1 4 0x8080ff") + alpha + " }";
@@ -380,6 +429,7 @@ TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
             ASSERT_FALSE(loaded->diagnostics.hasErrors()) << loaded->messages();
             renderer::RendererOptions options;
             options.method = c.method;
+            options.technique.shadowMethod = c.shadow;
             options.countTaps = true;
             renderer::Renderer renderer(loaded->diagnostics, options);
             renderer.setWorld(loaded->world, loaded->sources);
