@@ -48,29 +48,28 @@ uniform sampler2DArray bumpHorizonMap;
 float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
     float length2 = dot(lightTangent, lightTangent);
     if (!(length2 > 1e-12)) return 1.0;
-    vec3 l = lightTangent * inversesqrt(length2);
-    if (l.z <= 0.0) return 0.0;
-    vec2 run = l.xy * bumpMapTexels;  // level-0 texels per unit of the light's uv run
-    float run2 = dot(run, run);
-    if (!(run2 > 0.0)) return 1.0;  // straight above: nothing rises over the point
-    // The quadrant q of the run's angle φ, and r = the run turned by −q·90° (unit, both ≥ 0):
+    if (lightTangent.z <= 0.0) return 0.0;
+    // Nothing is normalised: with L = lightTangent/|lightTangent| and t = L.xy in level-0 texels,
+    // the test s·|t|·S(φ) > max(L.z, 0.1) times |lightTangent| is the one below, whose left side
+    // is linear in the unnormalised run (the weights are).
+    vec2 run = lightTangent.xy * bumpMapTexels;
+    // The quadrant q of the run's angle φ, and r = the run turned by −q·90° (both ≥ 0):
     // layer q holds directions 2q, 2q + 1, 2q + 2, i.e. r's angles 0°, 45°, 90°.
-    vec2 u = run * inversesqrt(run2);
     float q;
     vec2 r;
-    if (u.y >= 0.0) {
-        if (u.x > 0.0) { q = 0.0; r = u; } else { q = 1.0; r = vec2(u.y, -u.x); }
+    if (run.y >= 0.0) {
+        if (run.x > 0.0) { q = 0.0; r = run; } else { q = 1.0; r = vec2(run.y, -run.x); }
     } else {
-        if (u.x < 0.0) { q = 2.0; r = -u; } else { q = 3.0; r = vec2(-u.y, u.x); }
+        if (run.x < 0.0) { q = 2.0; r = -run; } else { q = 3.0; r = vec2(-run.y, run.x); }
     }
     ++bumpTaps;
     vec3 e = textureLod(bumpHorizonMap, vec3(uv, q), bumpMarchLevel).rgb;
-    // S(φ) = (S_j·sin(φ_j+1 − φ) + S_j+1·sin(φ − φ_j)) / sin 45° for φ's neighbours j, j + 1:
-    // below 45° (r.x > r.y) sin(45° − φ) = (r.x − r.y)/√2 and sin φ = r.y, above it
-    // sin(90° − φ) = r.x and sin(φ − 45°) = (r.y − r.x)/√2. S = e² (the map stores √S).
+    // |t|·S(φ) = |t|·(S_j·sin(φ_j+1 − φ) + S_j+1·sin(φ − φ_j)) / sin 45° for φ's neighbours j, j + 1:
+    // below 45° (r.x > r.y) |r|·sin(45° − φ) = (r.x − r.y)/√2 and |r|·sin φ = r.y, above it
+    // |r|·sin(90° − φ) = r.x and |r|·sin(φ − 45°) = (r.y − r.x)/√2. S = e² (the map stores √S).
     vec3 w = vec3(max(r.x - r.y, 0.0), 1.41421356 * min(r.x, r.y), max(r.y - r.x, 0.0));
-    float slope = dot(e * e, w);
-    return bumpHeightScale * sqrt(run2) * slope > bumpClampedCosine(l) ? 0.0 : 1.0;
+    float rise = bumpHeightScale * dot(e * e, w);
+    return rise > max(lightTangent.z, BUMP_MIN_COSINE * sqrt(length2)) ? 0.0 : 1.0;
 }
 )glsl";
 

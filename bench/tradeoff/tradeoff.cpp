@@ -423,7 +423,11 @@ void measure(const Config& config, FrameTruth& frame, const std::vector<float>& 
             worst = std::max(worst, std::abs(a - b));
         }
         if (worst > kPixelErrorThreshold) ++above;
-        if (uvs != nullptr && (*uvs)[i * 4 + 2] != 0.0f) {
+        // Background pixels stay (0, 0, 0, 1); a covered pixel has uv inside the tile (mask), and
+        // f₀ = 0 is a shadowed one, which counts like any other.
+        const bool covered = uvs != nullptr && ((*uvs)[i * 4] != 0.0f || (*uvs)[i * 4 + 1] != 0.0f ||
+                                                (*uvs)[i * 4 + 2] != 0.0f);
+        if (covered) {
             const glm::dvec2 d((*uvs)[i * 4] - frame.ref.uv[i].x, (*uvs)[i * 4 + 1] - frame.ref.uv[i].y);
             uvErrors.push_back(std::hypot(d.x * field.width, d.y * field.height));
             if (config.shadows && (*uvs)[i * 4 + 2] >= 0.0f) {

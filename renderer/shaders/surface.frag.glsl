@@ -90,13 +90,18 @@ void main() {
     vec3 b = vEyeBitangent - n * dot(n, vEyeBitangent);
     b = dot(b, b) > 1e-12 ? normalize(b) : handedness * cross(gl_FrontFacing ? n : -n, t);
     s.eyeFromTangent = mat3(t, b, n);
-    if (abs(determinant(s.eyeFromTangent)) < 1e-3) {
+    vec3 bn = cross(b, n);
+    float det = dot(t, bn);  // det [T B N]
+    if (abs(det) < 1e-3) {
         // T and B (nearly) parallel: degenerate texture coordinates. Fall back to an
         // orthonormal frame around T.
         s.eyeFromTangent[1] = handedness * cross(gl_FrontFacing ? n : -n, t);
         s.tangentFromEye = transpose(s.eyeFromTangent);
     } else {
-        s.tangentFromEye = inverse(s.eyeFromTangent);
+        // The inverse's rows are (B×N, N×T, T×B)/det, and T×B = det·N since T, B ⟂ N:
+        // the cofactors of a general inverse, three of them known.
+        float inv = 1.0 / det;
+        s.tangentFromEye = transpose(mat3(bn * inv, cross(n, t) * inv, n));
     }
 #else
     s.eyeFromTangent = mat3(1.0);

@@ -394,8 +394,8 @@ TEST(SteepShadow, ShadowRemovesOnlyThatLightsDiffuse) {
 // A = 0 head-on: steep marches all round(mix(30, 10, 1)) = 10 layers (11 heights),
 // relief takes parallax's guess from the entry without a step (the shift is nil at the
 // centre, far within half a pixel, so the entry's texel also gives the normal: no fetch),
-// steep-shadow's march adds round(mix(24, 8, 1)) − 1 = 7 shadow steps and its horizon none (a
-// light straight above blocks nothing, so the horizon is not read), castle-steep's float steps end
+// steep-shadow's march adds round(mix(24, 8, 1)) − 1 = 7 shadow steps (none at A = 1, where
+// nothing can rise above the point) and its horizon one fetch, castle-steep's float steps end
 // after 10 or 11 decrements. The steep family and relief read the normal from the height
 // texel at their result (no normal fetch; at A = 1 that is the entry); castle-steep, like
 // Castle, fetches the normal at the unshifted uv.
@@ -412,7 +412,7 @@ TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
     constexpr TapCase kCases[] = {
         {BumpMethod::None, 1, 1, 1},         {BumpMethod::Normal, 2, 2, 2},
         {BumpMethod::Parallax, 3, 3, 3},     {BumpMethod::ParallaxLimited, 3, 3, 3},
-        {BumpMethod::Steep, 2, 12, 12},      {BumpMethod::SteepShadow, 2, 12, 12},
+        {BumpMethod::Steep, 2, 12, 12},      {BumpMethod::SteepShadow, 3, 13, 13},
         {BumpMethod::SteepShadow, 2, 19, 19, renderer::ShadowMethod::March},
         {BumpMethod::Relief, 2, 2, 2},       {BumpMethod::CastleSteep, 3, 13, 14},
     };
