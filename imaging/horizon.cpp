@@ -21,17 +21,16 @@ struct HullPoint {
 /// repeating line (`cyclic`) is swept once round from its highest texel M: the texels beyond
 /// the first M ahead of a point are no higher than M and farther, so they never rise more
 /// steeply, and the hull holds exactly the texels up to that M (M itself: nothing is higher).
-void lineRises(const float* line, std::size_t length, bool cyclic, std::vector<HullPoint>& hull, float* rise,
-               float* run) {
+void lineRises(const float* line, std::size_t length, bool cyclic, HullPoint* hull, float* rise, float* run) {
     std::size_t last = length - 1;
     if (cyclic) {
         last = 0;
         for (std::size_t j = 1; j < length; ++j)
             if (line[j] > line[last]) last = j;
     }
-    hull.clear();
     auto position = static_cast<float>(length);
-    hull.push_back({position, line[last]});
+    hull[0] = {position, line[last]};
+    std::size_t size = 1;
     rise[last] = 0.0f;
     run[last] = 0.0f;
     std::size_t t = last;
@@ -41,15 +40,15 @@ void lineRises(const float* line, std::size_t length, bool cyclic, std::vector<H
         const float a = line[t];
         // Drop hull points on or below the chord from this point to the one behind them: no
         // point farther back can see over the chord either.
-        while (hull.size() >= 2) {
-            const HullPoint& top = hull[hull.size() - 1];
-            const HullPoint& next = hull[hull.size() - 2];
+        while (size >= 2) {
+            const HullPoint& top = hull[size - 1];
+            const HullPoint& next = hull[size - 2];
             if ((top.height - a) * (next.position - position) > (next.height - a) * (top.position - position)) break;
-            hull.pop_back();
+            --size;
         }
-        rise[t] = hull.back().height - a;
-        run[t] = hull.back().position - position;
-        hull.push_back({position, a});
+        rise[t] = hull[size - 1].height - a;
+        run[t] = hull[size - 1].position - position;
+        hull[size++] = {position, a};
     }
 }
 
@@ -96,10 +95,10 @@ std::vector<Line> linesOf(int dx, int dy, std::size_t w, std::size_t h, bool wra
 
 }  // namespace
 
-std::vector<float> horizonSlopes(std::span<const float> heights, int width, int height, const HorizonOptions& options) {
+void horizonSlopes(std::span<const float> heights, int width, int height, std::span<float> slopes,
+                   const HorizonOptions& options) {
     const auto w = static_cast<std::size_t>(width);
     const auto h = static_cast<std::size_t>(height);
-    std::vector<float> slopes(w * h * kHorizonDirections);
     for (int k = 0; k < kHorizonDirections; ++k) {
         const int dx = kHorizonStepX[k];
         const int dy = kHorizonStepY[k];
@@ -129,13 +128,13 @@ std::vector<float> horizonSlopes(std::span<const float> heights, int width, int 
                     y += stepY;
                     if (y >= h) y -= h;
                 }
-                lineRises(values.data(), line.length, line.cyclic, hull, rise.data(), run.data());
+                hull.resize(line.length);
+                lineRises(values.data(), line.length, line.cyclic, hull.data(), rise.data(), run.data());
                 for (std::size_t j = 0; j < line.length; ++j)
                     plane[texels[j]] = rise[j] > 0.0f ? rise[j] / run[j] * perStep : 0.0f;
             }
         });
     }
-    return slopes;
 }
 
 }  // namespace bumpview::imaging

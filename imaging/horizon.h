@@ -2,7 +2,6 @@
 
 #include <cstddef>
 #include <span>
-#include <vector>
 
 namespace bumpview::imaging {
 
@@ -34,10 +33,11 @@ struct HorizonOptions {
 /// centres is exact for it, over the whole line (repeated where the map wraps); computed in
 /// O(texels) per direction by an upper convex hull swept backwards along each line.
 ///
-/// `heights`: width × height values in [0, 1], row after row (+y = the next row). Result: one
-/// plane per direction, S_k of texel (x, y) at [k·width·height + y·width + x].
-/// Expects: width, height ≥ 1, heights.size() = width·height, spacingX/Y > 0.
-std::vector<float> horizonSlopes(std::span<const float> heights, int width, int height,
-                                 const HorizonOptions& options = {});
+/// `heights`: width × height values in [0, 1], row after row (+y = the next row). `slopes`
+/// receives one plane per direction, S_k of texel (x, y) at [k·width·height + y·width + x]
+/// (every value is written). Expects: width, height ≥ 1, heights.size() = width·height,
+/// slopes.size() = 8·width·height, spacingX/Y > 0.
+void horizonSlopes(std::span<const float> heights, int width, int height, std::span<float> slopes,
+                   const HorizonOptions& options = {});
 
 }  // namespace bumpview::imaging

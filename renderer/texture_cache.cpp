@@ -267,6 +267,7 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
     glTextureStorage3D(id, levels, GL_RGB8, source.width, source.height, 4);
     std::vector<std::uint8_t> rgba;
     std::vector<float> heights;
+    std::vector<float> slopes;  // level 0's size; smaller levels reuse it
     std::vector<std::uint8_t> layers;
     std::uint64_t bytes = 0;
     for (int level = 0; level < levels; ++level) {
@@ -280,7 +281,8 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
         for (std::size_t i = 0; i < count; ++i) heights[i] = static_cast<float>(rgba[i * 4 + channel]) / 255.0f;
         options.spacingX = static_cast<double>(source.width) / width;
         options.spacingY = static_cast<double>(source.height) / height;
-        const std::vector<float> slopes = imaging::horizonSlopes(heights, width, height, options);
+        slopes.resize(count * imaging::kHorizonDirections);
+        imaging::horizonSlopes(heights, width, height, slopes, options);
         // Layer q, channel c: direction 2q + c (mod 8), so the three directions around each
         // quadrant of angles are one texel.
         layers.resize(count * 12);

@@ -34,6 +34,12 @@ double bruteForceSlope(const std::vector<float>& heights, int width, int height,
     return best;
 }
 
+std::vector<float> slopesOf(const std::vector<float>& heights, int width, int height, const HorizonOptions& options = {}) {
+    std::vector<float> slopes(heights.size() * kHorizonDirections, -1.0f);
+    horizonSlopes(heights, width, height, slopes, options);
+    return slopes;
+}
+
 std::vector<float> randomHeights(int width, int height, unsigned seed) {
     std::mt19937 random(seed);
     std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
@@ -57,7 +63,7 @@ TEST(Horizon, MatchesTheDefinitionOnRandomNonSquareMaps) {
             options.spacingY = c.spacingY;
             options.wrapX = wrapX;
             options.wrapY = wrapY;
-            const std::vector<float> slopes = horizonSlopes(heights, c.width, c.height, options);
+            const std::vector<float> slopes = slopesOf(heights, c.width, c.height, options);
             ASSERT_EQ(slopes.size(), heights.size() * kHorizonDirections);
             for (int y = 0; y < c.height; ++y)
                 for (int x = 0; x < c.width; ++x)
@@ -75,7 +81,7 @@ TEST(Horizon, WallDistancesInEveryDirection) {
     constexpr int kSize = 16;
     std::vector<float> heights(kSize * kSize, 0.0f);
     for (int y = 0; y < kSize; ++y) heights[static_cast<std::size_t>(y * kSize + 5)] = 1.0f;
-    const std::vector<float> slopes = horizonSlopes(heights, kSize, kSize);
+    const std::vector<float> slopes = slopesOf(heights, kSize, kSize);
     auto s = [&](int k) { return slopes[static_cast<std::size_t>((k * kSize + 7) * kSize + 3)]; };
     EXPECT_FLOAT_EQ(s(0), 1.0f / 2.0f);                         // +x: the wall 2 texels away
     EXPECT_FLOAT_EQ(s(1), 1.0f / (2.0f * std::sqrt(2.0f)));     // +x+y: 2 diagonal steps
@@ -86,7 +92,7 @@ TEST(Horizon, WallDistancesInEveryDirection) {
     HorizonOptions clamped;
     clamped.wrapX = false;
     clamped.wrapY = false;
-    const std::vector<float> ended = horizonSlopes(heights, kSize, kSize, clamped);
+    const std::vector<float> ended = slopesOf(heights, kSize, kSize, clamped);
     EXPECT_FLOAT_EQ(ended[static_cast<std::size_t>((0 * kSize + 7) * kSize + 3)], 1.0f / 2.0f);
     EXPECT_EQ(ended[static_cast<std::size_t>((4 * kSize + 7) * kSize + 3)], 0.0f);
     // On the wall nothing is higher.
@@ -96,14 +102,14 @@ TEST(Horizon, WallDistancesInEveryDirection) {
 
 TEST(Horizon, FlatAndSlopedFieldsAndThreadCounts) {
     const std::vector<float> flat(9 * 9, 0.5f);
-    for (float s : horizonSlopes(flat, 9, 9)) EXPECT_EQ(s, 0.0f);
+    for (float s : slopesOf(flat, 9, 9)) EXPECT_EQ(s, 0.0f);
     // Any split over threads gives the same values (lines are independent).
     const std::vector<float> heights = randomHeights(32, 24, 3u);
-    const std::vector<float> one = horizonSlopes(heights, 32, 24);
+    const std::vector<float> one = slopesOf(heights, 32, 24);
     for (std::size_t threads : {2u, 3u, 8u}) {
         HorizonOptions options;
         options.threads = threads;
-        EXPECT_EQ(horizonSlopes(heights, 32, 24, options), one);
+        EXPECT_EQ(slopesOf(heights, 32, 24, options), one);
     }
 }
 
