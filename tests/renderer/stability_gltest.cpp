@@ -44,7 +44,7 @@ int maximumTaps(BumpMethod m) {
         case BumpMethod::Parallax:
         case BumpMethod::ParallaxLimited: return 3;
         case BumpMethod::Steep: return 33;
-        case BumpMethod::SteepShadow: return 33 + 2 * 23;  // both lights of world()
+        case BumpMethod::SteepShadow: return 33 + 2 * 23;  // both lights of world(), march (horizon: 33 + 2)
         case BumpMethod::Relief: return 29;
         case BumpMethod::CastleSteep: return 65 + 1 + 1;
         case BumpMethod::Displace: return 2;
@@ -136,7 +136,8 @@ struct Output {
 
 constexpr int kSize = 64;
 
-Output render(const std::string& text, BumpMethod method, float layerScale = 1.0f) {
+Output render(const std::string& text, BumpMethod method, float layerScale = 1.0f,
+              renderer::ShadowMethod shadow = renderer::ShadowMethod::Horizon) {
     Output out;
     auto loaded = loadWorldString(text);
     out.diagnostics = loaded->messages();
@@ -148,6 +149,7 @@ Output render(const std::string& text, BumpMethod method, float layerScale = 1.0
         renderer::RendererOptions options;
         options.method = method;
         options.technique.layerScale = layerScale;
+        options.technique.shadowMethod = shadow;
         options.outputShiftedUV = uv;
         options.countTaps = taps;
         renderer::Renderer r(loaded->diagnostics, options);
@@ -175,31 +177,45 @@ class Stability : public ::testing::TestWithParam<BumpMethod> {
 protected:
     /// Renders and checks: no diagnostics of kind error, no GL error, no NaN/Inf in any output,
     /// fetches within the documented maximum, and the uv shift against the unshifted uv (the
-    /// `normal` technique's output) within the stated bound when `scale` is given.
+    /// `normal` technique's output) within the stated bound when `scale` is given. steep-shadow is
+    /// checked with both ways of shadowing.
     Output check(const std::string& text, double scale = -1.0) {
         const BumpMethod method = GetParam();
         Output out = render(text, method, layerScale_);
         EXPECT_EQ(out.errors, 0u) << out.diagnostics;
-        EXPECT_EQ(out.glErrors, "");
-        EXPECT_EQ(nonFinite(out.color), 0) << "colour";
+        checkOutput(out, method);
+        if (method == BumpMethod::SteepShadow) {
+            SCOPED_TRACE("--shadow march");
+            checkOutput(render(text, method, layerScale_, renderer::ShadowMethod::March), method);
+        }
         if (!isGlsl(method)) return out;
-        EXPECT_EQ(nonFinite(out.uv), 0) << "shifted uv";
-        EXPECT_EQ(nonFinite(out.taps), 0) << "taps";
-        float most = 0.0f;
-        for (std::size_t i = 0; i < out.taps.size(); i += 4) most = std::max(most, out.taps[i]);
-        const int allowed = layerScale_ == 1.0f ? maximumTaps(method) : maximumTapsAtAnyLayerScale(method);
-        EXPECT_LE(most, static_cast<float>(allowed));
         if (scale >= 0.0 && hasShiftBound(method) && method != BumpMethod::Displace) {
             const Output unshifted = render(text, BumpMethod::Normal);
             double largest = 0.0;
+            // Background pixels are (0, 0, 0); f₀ = 0 alone is a shadowed pixel.
+            auto background = [](const std::vector<float>& uv, std::size_t i) {
+                return uv[i] == 0.0f && uv[i + 1] == 0.0f && uv[i + 2] == 0.0f;
+            };
             for (std::size_t i = 0; i < out.uv.size(); i += 4) {
-                if (out.uv[i + 2] == 0.0f || unshifted.uv[i + 2] == 0.0f) continue;  // background
+                if (background(out.uv, i) || background(unshifted.uv, i)) continue;
                 largest = std::max(largest, std::hypot(double(out.uv[i]) - unshifted.uv[i],
                                                        double(out.uv[i + 1]) - unshifted.uv[i + 1]));
             }
             EXPECT_LE(largest, shiftBound(method, scale));
         }
         return out;
+    }
+    /// No GL error, no NaN/Inf in any output, fetches within the documented maximum.
+    void checkOutput(const Output& out, BumpMethod method) const {
+        EXPECT_EQ(out.glErrors, "");
+        EXPECT_EQ(nonFinite(out.color), 0) << "colour";
+        if (!isGlsl(method)) return;
+        EXPECT_EQ(nonFinite(out.uv), 0) << "shifted uv";
+        EXPECT_EQ(nonFinite(out.taps), 0) << "taps";
+        float most = 0.0f;
+        for (std::size_t i = 0; i < out.taps.size(); i += 4) most = std::max(most, out.taps[i]);
+        const int allowed = layerScale_ == 1.0f ? maximumTaps(method) : maximumTapsAtAnyLayerScale(method);
+        EXPECT_LE(most, static_cast<float>(allowed));
     }
     float layerScale_ = 1.0f;  ///< TechniqueOptions::layerScale of the technique under test.
 };
