@@ -11,7 +11,8 @@
 #
 # BUMPVIEW defaults to build/apps/bumpview, ROUNDS to 3, FRAMES to 30. Worlds: worlds/demo.x3dv
 # and the corpus world p04 ($BUMPVIEW_CORPUS_DIR, default /work/shared/corpus). Methods:
-# $BUMPVIEW_FPS_METHODS (default "none steep steep-shadow relief castle-steep parallax").
+# $BUMPVIEW_FPS_METHODS (default "none steep steep-shadow steep-shadow:march relief castle-steep
+# parallax"); METHOD:SHADOW renders METHOD with --shadow SHADOW.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -19,7 +20,7 @@ bumpview=${1:-$root/build/apps/bumpview}
 rounds=${2:-3}
 frames=${3:-30}
 corpus=${BUMPVIEW_CORPUS_DIR:-/work/shared/corpus}
-methods=(${BUMPVIEW_FPS_METHODS:-none steep steep-shadow relief castle-steep parallax})
+methods=(${BUMPVIEW_FPS_METHODS:-none steep steep-shadow steep-shadow:march relief castle-steep parallax})
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
@@ -31,8 +32,10 @@ for round in $(seq 1 "$rounds"); do
   for world in demo p04; do
     load=$(cut -d' ' -f1 /proc/loadavg)
     for m in "${methods[@]}"; do
+      shadow=()
+      [[ $m == *:* ]] && shadow=(--shadow "${m#*:}")
       "$bumpview" render "${worlds[$world]}" -o "$out/frame.png" --size 800x600 --frames "$frames" --stats \
-        --method "$m" >"$out/stats.json" 2>/dev/null
+        --method "${m%%:*}" "${shadow[@]}" >"$out/stats.json" 2>/dev/null
       times=$(/usr/bin/python3 -c 'import json, sys; t = json.load(open(sys.argv[1]))["times_ms"]
 print(t["median_frame"], t["median_frame_cpu"], sep="\t")' "$out/stats.json")
       printf '%s\t%s\t%s\t%s\t%s\n' "$world" "$round" "$load" "$m" "$times" >>"$results"
