@@ -21,6 +21,8 @@
 // other lights; Castle halves the whole colour when light 0 is blocked (REFERENCE.md §2.6).
 // L.z ≤ 0: the light is below the polygon's plane, so the surface itself blocks it (factor 0).
 // techniqueBits: 1 = march.
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "internal/height_technique.h"
@@ -44,6 +46,7 @@ vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) { return bumpLastSampleNormal(s
 
 constexpr std::string_view kHorizonShadow = R"glsl(
 uniform sampler2DArray bumpHorizonMap;
+uniform float bumpHorizonLevelOffset;  // the height map's level that the horizon's level 0 stands for
 
 float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
     float length2 = dot(lightTangent, lightTangent);
@@ -63,7 +66,7 @@ float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
         if (run.x < 0.0) { q = 2.0; r = -run; } else { q = 3.0; r = vec2(-run.y, run.x); }
     }
     ++bumpTaps;
-    vec3 e = textureLod(bumpHorizonMap, vec3(uv, q), bumpMarchLevel).rgb;
+    vec3 e = textureLod(bumpHorizonMap, vec3(uv, q), max(bumpMarchLevel - bumpHorizonLevelOffset, 0.0)).rgb;
     // |t|·S(φ) = |t|·(S_j·sin(φ_j+1 − φ) + S_j+1·sin(φ − φ_j)) / sin 45° for φ's neighbours j, j + 1:
     // below 45° (r.x > r.y) |r|·sin(45° − φ) = (r.x − r.y)/√2 and |r|·sin φ = r.y, above it
     // |r|·sin(90° − φ) = r.x and |r|·sin(φ − 45°) = (r.y − r.x)/√2. S = e² (the map stores √S).
@@ -95,6 +98,16 @@ float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
 
 constexpr std::uint8_t kMarchBit = 1;
 
+/// The larger side of a texture's level 0, at least 1 (1 for texture 0).
+float largestSide(unsigned texture) {
+    GLint width = 1, height = 1;
+    if (texture != 0) {
+        glGetTextureLevelParameteriv(texture, 0, GL_TEXTURE_WIDTH, &width);
+        glGetTextureLevelParameteriv(texture, 0, GL_TEXTURE_HEIGHT, &height);
+    }
+    return static_cast<float>(std::max({width, height, 1}));
+}
+
 class SteepShadowTechnique final : public HeightTechnique {
 public:
     explicit SteepShadowTechnique(ShadowMethod shadow)
@@ -112,6 +125,10 @@ public:
         if (shadow_ != ShadowMethod::Horizon) return;
         glBindTextureUnit(kFirstTechniqueUnit, context.horizonMap);
         glUniform1i(context.program->uniform("bumpHorizonMap"), kFirstTechniqueUnit);
+        // A height map beyond kMaxHorizonSide has a horizon that starts at a smaller level.
+        const float offset = std::round(std::log2(largestSide(context.heightMap != 0 ? context.heightMap : context.normalMap) /
+                                                  largestSide(context.horizonMap)));
+        glUniform1f(context.program->uniform("bumpHorizonLevelOffset"), std::max(offset, 0.0f));
     }
 
 private:

@@ -262,15 +262,19 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
     options.wrapX = wrapS == GL_REPEAT;
     options.wrapY = wrapT == GL_REPEAT;
     options.threads = core::hardwareThreads();
+    // The horizon starts at the first level no side of which exceeds kMaxHorizonSide.
+    int first = 0;
+    while (std::max(source.width >> first, source.height >> first) > kMaxHorizonSide) ++first;
     gl::Texture texture(GL_TEXTURE_2D_ARRAY);
     const GLuint id = texture.id();
-    glTextureStorage3D(id, levels, GL_RGB8, source.width, source.height, 4);
+    glTextureStorage3D(id, levels - first, GL_RGB8, std::max(1, source.width >> first),
+                       std::max(1, source.height >> first), 4);
     std::vector<std::uint8_t> rgba;
     std::vector<float> heights;
     std::vector<float> slopes;  // level 0's size; smaller levels reuse it
     std::vector<std::uint8_t> layers;
     std::uint64_t bytes = 0;
-    for (int level = 0; level < levels; ++level) {
+    for (int level = first; level < levels; ++level) {
         const int width = std::max(1, source.width >> level);
         const int height = std::max(1, source.height >> level);
         const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
@@ -295,7 +299,7 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
             }
         }
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTextureSubImage3D(id, level, 0, 0, 0, width, height, 4, GL_RGB, GL_UNSIGNED_BYTE, layers.data());
+        glTextureSubImage3D(id, level - first, 0, 0, 0, width, height, 4, GL_RGB, GL_UNSIGNED_BYTE, layers.data());
         glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
         bytes += layers.size();
     }
@@ -304,9 +308,9 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
     glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     result.texture = std::move(texture);
-    result.channels = 4;
-    result.width = source.width;
-    result.height = source.height;
+    result.channels = 3;
+    result.width = std::max(1, source.width >> first);
+    result.height = std::max(1, source.height >> first);
     ++statistics.texturesUploaded;
     statistics.textureBytes += bytes;
     return result;

@@ -27,6 +27,10 @@ struct GpuTexture {
     bool ok() const { return texture.id() != 0; }
 };
 
+/// The largest side of a horizon map's level 0 (TextureCache::horizon): 2048² texels take 48 MiB
+/// on the GPU and 128 MiB of slopes while they are computed.
+inline constexpr int kMaxHorizonSide = 2048;
+
 /// What a texture is sampled for.
 enum class TextureRole : std::uint8_t {
     Color,      ///< Colours and every other use: texels as stored.
@@ -53,7 +57,10 @@ public:
     /// from that level's heights as the GPU holds them: layer q holds √S for directions 2q,
     /// 2q + 1 and 2q + 2 (mod 8; imaging::horizonSlopes, S clamped to [0, 1]), so any angle's two
     /// neighbouring directions are one fetch. Lines wrap along the axes the source repeats, and
-    /// end at the edges of the others. Made once per key; ok() false when the source texture is not.
+    /// end at the edges of the others. A source larger than kMaxHorizonSide on a side starts the
+    /// horizon at its first level that is not (the texture then has fewer, smaller levels; its
+    /// level 0 stands for the source's level log2(source width / its width)). Made once per key;
+    /// ok() false when the source texture is not.
     const GpuTexture& horizon(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
     void clear() {
         horizons_.clear();

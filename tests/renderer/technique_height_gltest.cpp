@@ -290,10 +290,14 @@ INSTANTIATE_TEST_SUITE_P(Techniques, HeightTechnique, ::testing::ValuesIn(kHeigh
 // Self-shadowing scene: a wall (A = 1, u in [20/48, 28/48]) across a floor of depth
 // s = 0.15 (A = 0), flat normals, seen head-on so that the view march barely moves.
 // `lights` are X3D light nodes; ambient only comes from them.
-std::string wallWorld(const std::string& lights) {
+// `texels` wide (48 by default; the wall is the texels at u in [20/48, 28/48)).
+std::string wallWorld(const std::string& lights, int texels = 48) {
     Quad quad;
-    std::string map = "PixelTexture { repeatS FALSE repeatT FALSE image 48 1 4";
-    for (int i = 0; i < 48; ++i) map += (i >= 20 && i < 28) ? " 0x8080ffff" : " 0x8080ff00";
+    std::string map = "PixelTexture { repeatS FALSE repeatT FALSE image " + std::to_string(texels) + " 1 4";
+    for (int i = 0; i < texels; ++i) {
+        const int at = i * 48 / texels;
+        map += (at >= 20 && at < 28) ? " 0x8080ffff" : " 0x8080ff00";
+    }
     quad.normalMap = map + " }";
     quad.heightScale = 0.15f;
     return world("Viewpoint { position 0 0 3 }\n" + lights + quadShape(quad));
@@ -353,6 +357,29 @@ TEST(SteepShadow, HorizonShadowLengthFollowsTheLightsElevation) {
     EXPECT_GE(lengths[0], 20);
     EXPECT_LE(lengths[0], 25);
     EXPECT_LE(std::abs(lengths[0] - lengths[1]), 2) << "horizon " << lengths[0] << " px, march " << lengths[1] << " px";
+}
+
+// A map wider than kMaxHorizonSide (2048): its horizon starts at level 2 (1025 texels), so it takes
+// 12 bytes × (1025 + 512 + … + 1) = 24.6 KB, not the 98 KB of all 13 levels, and still casts the
+// wall's shadow as in ShadowFallsOnTheSideAwayFromTheLight.
+TEST(SteepShadow, HorizonOfAWideMapStartsAtASmallerLevel) {
+    if (!ensureGlContext()) return;
+    const std::string text = wallWorld("DirectionalLight { direction -1 0 -1 }\n", 4100);
+    const RenderResult plain = renderChecked(text, kWallSize, kWallSize, BumpMethod::Steep);
+    const RenderResult shadowed = renderSteepShadow(text, kWallSize, renderer::ShadowMethod::Horizon);
+    const std::uint64_t horizonBytes = shadowed.statistics.textureBytes - plain.statistics.textureBytes;
+    EXPECT_EQ(horizonBytes, 12u * (1025 + 512 + 256 + 128 + 64 + 32 + 16 + 8 + 4 + 2 + 1));
+    const Rgba a{&plain.rgba8, kWallSize};
+    const Rgba b{&shadowed.rgba8, kWallSize};
+    int left = 0, right = 0;
+    for (int x = 0; x < kWallSize; ++x) {
+        if (!(b.at(x, kWallRow, 0) + 40 < a.at(x, kWallRow, 0))) continue;
+        if (x < kWallLeft - 1) ++left;
+        else if (x > kWallRight + 1) ++right;
+    }
+    EXPECT_GE(left, 10);
+    EXPECT_LE(left, 20);
+    EXPECT_EQ(right, 0);
 }
 
 // Two lights, from +x and from −x, each with ambient 0.4: where the wall blocks one
