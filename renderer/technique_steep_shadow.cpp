@@ -56,6 +56,7 @@ float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
     // the test s·|t|·S(φ) > max(L.z, 0.1) times |lightTangent| is the one below, whose left side
     // is linear in the unnormalised run (the weights are).
     vec2 run = lightTangent.xy * bumpMapTexels;
+    float run2 = dot(run, run);
     // The quadrant q of the run's angle φ, and r = the run turned by −q·90° (both ≥ 0):
     // layer q holds directions 2q, 2q + 1, 2q + 2, i.e. r's angles 0°, 45°, 90°.
     float q;
@@ -65,8 +66,12 @@ float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
     } else {
         if (run.x < 0.0) { q = 2.0; r = -run; } else { q = 3.0; r = vec2(-run.y, run.x); }
     }
+    // S is read half a texel of the march level behind the point (away from the light): each
+    // texel's S is relative to its own centre's height, so on a ramp rising towards the light the
+    // bilinear S between the low and the high centre is too low, while the centre behind sees the ramp.
+    vec2 behind = uv - run * (0.5 * exp2(bumpMarchLevel) * inversesqrt(max(run2, 1e-20))) / bumpMapTexels;
     ++bumpTaps;
-    vec3 e = textureLod(bumpHorizonMap, vec3(uv, q), max(bumpMarchLevel - bumpHorizonLevelOffset, 0.0)).rgb;
+    vec3 e = textureLod(bumpHorizonMap, vec3(behind, q), max(bumpMarchLevel - bumpHorizonLevelOffset, 0.0)).rgb;
     // |t|·S(φ) = |t|·(S_j·sin(φ_j+1 − φ) + S_j+1·sin(φ − φ_j)) / sin 45° for φ's neighbours j, j + 1:
     // below 45° (r.x > r.y) |r|·sin(45° − φ) = (r.x − r.y)/√2 and |r|·sin φ = r.y, above it
     // |r|·sin(90° − φ) = r.x and |r|·sin(φ − 45°) = (r.y − r.x)/√2. S = e² (the map stores √S).
