@@ -51,7 +51,7 @@ struct DrawItem {
     unsigned diffuseTexture = 0;
     unsigned normalMap = 0;
     unsigned heightMap = 0;
-    unsigned horizonMap = 0;  ///< Only for a technique that usesHorizonMap().
+    const GpuTexture* horizon = nullptr;  ///< Only for a technique that usesHorizonMap().
     int textureMode = 0;
     bool lit = true;
     bool transparent = false;
@@ -139,8 +139,8 @@ struct Renderer::Impl {
     }
     Technique* autoTechnique(BumpMethod method, float layerScale);
     /// The horizon map of the shape's height field (the separate height map, else the normal
-    /// map's alpha), made the first time; 0 when that texture could not be loaded.
-    unsigned horizonMap(const scene::ShapeInstance& shape);
+    /// map's alpha), made the first time; not ok() when that texture could not be loaded.
+    const GpuTexture* horizonMap(const scene::ShapeInstance& shape);
     void chooseAutoTechniques(const Camera& camera);
 
     std::vector<StageSource> stageSources(ProgramKind kind, const Technique* forTechnique) const {
@@ -311,7 +311,7 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
                 item.heightMap = heightMap->texture.id();
             }
             item.technique = technique.get();
-            if (technique->usesHorizonMap()) item.horizonMap = horizonMap(shape);
+            if (technique->usesHorizonMap()) item.horizon = horizonMap(shape);
             item.fixedFunction = !technique->key(shape, key);
             item.autoSelect = options.autoMaxError.has_value() && !item.fixedFunction;
         }
@@ -341,12 +341,11 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     return item;
 }
 
-unsigned Renderer::Impl::horizonMap(const scene::ShapeInstance& shape) {
+const GpuTexture* Renderer::Impl::horizonMap(const scene::ShapeInstance& shape) {
     // As the program reads heights: a separate height map that loaded, else the normal map's alpha.
     const bool separate = shape.bump.heightMap != nullptr && textures->get(*shape.bump.heightMap, statistics).ok();
-    const GpuTexture& horizon = separate ? textures->horizon(*shape.bump.heightMap, statistics)
-                                         : textures->horizon(*shape.bump.normalMap, statistics, TextureRole::NormalMap);
-    return horizon.texture.id();
+    return separate ? &textures->horizon(*shape.bump.heightMap, statistics)
+                    : &textures->horizon(*shape.bump.normalMap, statistics, TextureRole::NormalMap);
 }
 
 Technique* Renderer::Impl::autoTechnique(BumpMethod method, float layerScale) {
@@ -381,7 +380,7 @@ void Renderer::Impl::chooseAutoTechniques(const Camera& camera) {
         key.techniqueBits = 0;
         chosen->key(shape, key);
         item.technique = chosen;
-        if (chosen->usesHorizonMap() && item.horizonMap == 0) item.horizonMap = horizonMap(shape);
+        if (chosen->usesHorizonMap() && item.horizon == nullptr) item.horizon = horizonMap(shape);
         item.key = key;
         item.program = program(key, chosen);
     }
@@ -505,7 +504,10 @@ void Renderer::Impl::drawItem(const DrawItem& item, const glm::dmat4& eyeFromWor
     context.textureMode = item.textureMode;
     context.diffuseSet = item.key.diffuseSet;
     context.statistics = &statistics;
-    context.horizonMap = item.horizonMap;
+    if (item.horizon != nullptr) {
+        context.horizonMap = item.horizon->texture.id();
+        context.horizonLevelOffset = item.horizon->baseLevel;
+    }
 
     if (item.fixedFunction) {
         glUseProgram(0);

@@ -97,6 +97,8 @@ struct DrawContext {
     /// The height field's horizon map (TextureCache::horizon), for a technique whose
     /// usesHorizonMap() is true; 0 otherwise.
     unsigned horizonMap = 0;
+    /// The height map's mip level that the horizon map's level 0 stands for (kMaxHorizonSide).
+    int horizonLevelOffset = 0;
 
     /// An RGB(A) colour texture takes the place of the diffuse colour (VRML 2.0 / X3D 3), instead
     /// of multiplying it (X3D 4): spec/rendering.md "Colours and textures".

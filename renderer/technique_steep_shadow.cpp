@@ -7,11 +7,12 @@
 // (TechniqueOptions::shadowMethod, spec/techniques.md "steep-shadow"):
 //  - horizon (default): the height field's horizon S_k, the steepest rise per level-0 texel
 //    to any texel ahead in direction k·45° (imaging/horizon.h), precomputed once per map and
-//    mip level into a two-layer RGBA8 array (√S stored; TextureCache::horizon). Blocked when
-//    s·|t|·S(φ) > c, t = L.xy in level-0 texels, φ its angle; S(φ) interpolates the two
-//    neighbouring directions with the weights that are exact for a straight wall,
-//    S(φ) = (S_k·sin(k₁ − φ) + S_k₁·sin(φ − k)) / sin 45°. Two fetches per lit light, at
-//    the view march's mip level.
+//    mip level into a four-layer RGB8 array, layer q holding the three directions around
+//    quadrant q (√S stored; TextureCache::horizon). Blocked when s·|t|·S(φ) > c, t = L.xy in
+//    level-0 texels, φ its angle; S(φ) interpolates the two neighbouring directions with the
+//    weights that are exact for a straight wall, S(φ) = (S_k·sin(k₁ − φ) + S_k₁·sin(φ − k)) /
+//    sin 45°, read half a texel behind the point. One fetch per lit light, at the view march's
+//    mip level.
 //  - march (McGuire & McGuire 2005, §4): m = round(mix(24, 8, L.z)) steps up from A*,
 //    Δh = (1 − A*)/m, Δuv = s·L.xy·Δh / c; blocked when some step i in 1..m−1 has
 //    A(uv* + i·Δuv) > A* + i·Δh (step m is at the polygon, which nothing rises above). It
@@ -21,8 +22,6 @@
 // other lights; Castle halves the whole colour when light 0 is blocked (REFERENCE.md §2.6).
 // L.z ≤ 0: the light is below the polygon's plane, so the surface itself blocks it (factor 0).
 // techniqueBits: 1 = march.
-#include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "internal/height_technique.h"
@@ -103,16 +102,6 @@ float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
 
 constexpr std::uint8_t kMarchBit = 1;
 
-/// The larger side of a texture's level 0, at least 1 (1 for texture 0).
-float largestSide(unsigned texture) {
-    GLint width = 1, height = 1;
-    if (texture != 0) {
-        glGetTextureLevelParameteriv(texture, 0, GL_TEXTURE_WIDTH, &width);
-        glGetTextureLevelParameteriv(texture, 0, GL_TEXTURE_HEIGHT, &height);
-    }
-    return static_cast<float>(std::max({width, height, 1}));
-}
-
 class SteepShadowTechnique final : public HeightTechnique {
 public:
     explicit SteepShadowTechnique(ShadowMethod shadow)
@@ -130,10 +119,7 @@ public:
         if (shadow_ != ShadowMethod::Horizon) return;
         glBindTextureUnit(kFirstTechniqueUnit, context.horizonMap);
         glUniform1i(context.program->uniform("bumpHorizonMap"), kFirstTechniqueUnit);
-        // A height map beyond kMaxHorizonSide has a horizon that starts at a smaller level.
-        const float offset = std::round(std::log2(largestSide(context.heightMap != 0 ? context.heightMap : context.normalMap) /
-                                                  largestSide(context.horizonMap)));
-        glUniform1f(context.program->uniform("bumpHorizonLevelOffset"), std::max(offset, 0.0f));
+        glUniform1f(context.program->uniform("bumpHorizonLevelOffset"), static_cast<float>(context.horizonLevelOffset));
     }
 
 private:

@@ -76,6 +76,9 @@ Texels fromSFImage(const nodes::Image& image) {
     return texels;
 }
 
+/// Mip levels of a full chain down to 1x1 (glTextureStorage2D's count).
+int mipLevels(int width, int height) { return 1 + static_cast<int>(std::floor(std::log2(std::max(width, height)))); }
+
 GLint wrapMode(const std::string& mode, bool repeatFallback) {
     if (mode == "CLAMP" || mode == "CLAMP_TO_EDGE") return GL_CLAMP_TO_EDGE;
     if (mode == "CLAMP_TO_BOUNDARY") return GL_CLAMP_TO_BORDER;
@@ -177,7 +180,7 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
 
     static constexpr GLenum kFormats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
     static constexpr GLenum kInternal[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
-    const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(texels.width, texels.height))));
+    const int levels = mipLevels(texels.width, texels.height);
     gl::Texture texture(GL_TEXTURE_2D);
     const GLuint id = texture.id();
     glTextureStorage2D(id, levels, kInternal[texels.channels - 1], texels.width, texels.height);
@@ -252,7 +255,7 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
     // a normal map's alpha (a luminance-alpha texture keeps it in green, an RGB one reads 1).
     std::size_t channel = 0;
     if (role == TextureRole::NormalMap) channel = source.channels == 2 ? 1 : 3;
-    const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(source.width, source.height))));
+    const int levels = mipLevels(source.width, source.height);
     // Lines wrap where the source repeats; any other mode (clamp, border, mirrored) ends them at
     // the edge (spec/techniques.md "steep-shadow").
     GLint wrapS = GL_REPEAT, wrapT = GL_REPEAT;
@@ -311,6 +314,7 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
     result.channels = 3;
     result.width = std::max(1, source.width >> first);
     result.height = std::max(1, source.height >> first);
+    result.baseLevel = first;
     ++statistics.texturesUploaded;
     statistics.textureBytes += bytes;
     return result;

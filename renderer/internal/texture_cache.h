@@ -24,6 +24,8 @@ struct GpuTexture {
     bool translucent = false;     ///< Some alpha value is below 1 (the shape is blended).
     int width = 0;
     int height = 0;
+    /// Horizon maps: the source's mip level that this texture's level 0 stands for.
+    int baseLevel = 0;
     bool ok() const { return texture.id() != 0; }
 };
 
@@ -59,7 +61,7 @@ public:
     /// neighbouring directions are one fetch. Lines wrap along the axes the source repeats, and
     /// end at the edges of the others. A source larger than kMaxHorizonSide on a side starts the
     /// horizon at its first level that is not (the texture then has fewer, smaller levels; its
-    /// level 0 stands for the source's level log2(source width / its width)). Made once per key;
+    /// level 0 stands for the source's level baseLevel). Made once per key;
     /// ok() false when the source texture is not.
     const GpuTexture& horizon(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
     void clear() {
