@@ -89,13 +89,42 @@ GLint wrapMode(const std::string& mode, bool repeatFallback) {
 
 }  // namespace
 
+std::filesystem::path TextureCache::baseDirectory(const nodes::Node& node) const {
+    if (!node.loc().valid()) return {};
+    return std::filesystem::path(sources_->file(node.loc().file).path()).parent_path();
+}
+
+std::string TextureCache::imageSignature(const nodes::Node& node, bool flipGreen) const {
+    if (!node.type().isA("ImageTexture")) return {};
+    // Fields joined by '\n', which no url, path or alphaChannel value holds unescaped.
+    std::string signature = flipGreen ? "flip\n" : "\n";
+    const std::filesystem::path base = baseDirectory(node);
+    if (const auto* urls = node.find<nodes::MFString>("url"))
+        for (const std::string& url : *urls)
+            signature += (hasScheme(url) && url.rfind("file:", 0) != 0 ? url : resolveUrl(url, base).lexically_normal().string()) + '\n';
+    const auto* alphaChannel = node.find<nodes::SFString>("alphaChannel");
+    const auto* repeatS = node.find<nodes::SFBool>("repeatS");
+    const auto* repeatT = node.find<nodes::SFBool>("repeatT");
+    const auto* properties = node.find<nodes::SFNode>("textureProperties");
+    signature += (alphaChannel != nullptr ? *alphaChannel : std::string()) + '\n';
+    signature += repeatS == nullptr || *repeatS ? 'S' : 's';
+    signature += repeatT == nullptr || *repeatT ? 'T' : 't';
+    signature += std::to_string(reinterpret_cast<std::uintptr_t>(properties != nullptr ? *properties : nullptr));
+    return signature;
+}
+
 const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statistics, TextureRole role) {
     const Key key{&node, flipGreen_ && role == TextureRole::NormalMap};
     auto found = textures_.find(key);
     if (found != textures_.end()) return *found->second;
-    auto entry = std::make_unique<GpuTexture>();
+    const std::string signature = imageSignature(node, key.flipGreen);
+    if (!signature.empty()) {
+        auto shared = shared_.find(signature);
+        if (shared != shared_.end()) return *textures_.emplace(key, shared->second).first->second;
+    }
+    auto entry = std::make_shared<GpuTexture>();
     GpuTexture& result = *entry;
-    textures_.emplace(key, std::move(entry));
+    textures_.emplace(key, entry);
 
     Texels texels;
     bool loaded = false;
@@ -105,8 +134,7 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
         role == TextureRole::NormalMap ? "the shape is drawn without its normal map" : "the shape is drawn untextured";
     if (node.type().isA("ImageTexture")) {
         const auto* urls = node.find<nodes::MFString>("url");
-        std::filesystem::path base;
-        if (node.loc().valid()) base = std::filesystem::path(sources_->file(node.loc().file).path()).parent_path();
+        const std::filesystem::path base = baseDirectory(node);
         std::string reasons;
         for (const std::string& url : urls ? *urls : nodes::MFString{}) {
             if (hasScheme(url) && url.rfind("file:", 0) != 0) {
@@ -238,17 +266,18 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
     result.channels = texels.channels;
     result.width = texels.width;
     result.height = texels.height;
+    if (!signature.empty()) shared_.emplace(signature, std::move(entry));
     ++statistics.texturesUploaded;
     statistics.textureBytes += static_cast<std::uint64_t>(texels.bytes.size()) * 4u / 3u;
     return result;
 }
 
 const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& statistics, TextureRole role) {
-    const Key key{&node, role == TextureRole::NormalMap};
+    const GpuTexture& source = get(node, statistics, role);
+    const HorizonKey key{&source, role == TextureRole::NormalMap};
     auto found = horizons_.find(key);
     if (found != horizons_.end()) return *found->second;
     GpuTexture& result = *horizons_.emplace(key, std::make_unique<GpuTexture>()).first->second;
-    const GpuTexture& source = get(node, statistics, role);
     if (!source.ok()) return result;
 
     // The channel the programs read as height: a height map's red (every layout has it there),

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -41,7 +42,10 @@ enum class TextureRole : std::uint8_t {
 
 /// Textures keyed by texture node and role: each ImageTexture/PixelTexture is decoded
 /// and uploaded once, with mipmaps (twice only when one node is both a normal map and
-/// something else while green is flipped). Failures are cached too (warned once).
+/// something else while green is flipped). ImageTexture nodes that read the same files the same
+/// way (same resolved url list, alphaChannel, repeatS/repeatT and TextureProperties node, same
+/// green flip) share one texture, and so one horizon map. Failures are cached per node (warned
+/// once at each node).
 class TextureCache {
 public:
     /// `flipGreenNormalMaps`: normal maps get G' = 255 − G at upload, which negates the
@@ -66,6 +70,7 @@ public:
     const GpuTexture& horizon(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
     void clear() {
         horizons_.clear();
+        shared_.clear();
         textures_.clear();
         texts_ = {};
     }
@@ -83,11 +88,27 @@ private:
             return std::hash<const nodes::Node*>{}(key.node) ^ static_cast<std::size_t>(key.flipGreen);
         }
     };
+    /// A horizon map: its source texture and whether the heights are a normal map's alpha.
+    struct HorizonKey {
+        const GpuTexture* source;
+        bool normalMap;
+        bool operator==(const HorizonKey&) const = default;
+    };
+    struct HorizonKeyHash {
+        std::size_t operator()(const HorizonKey& key) const {
+            return std::hash<const GpuTexture*>{}(key.source) ^ static_cast<std::size_t>(key.normalMap);
+        }
+    };
+    /// The directory that `node`'s relative urls resolve against (empty without a location).
+    std::filesystem::path baseDirectory(const nodes::Node& node) const;
+    /// What decides an ImageTexture's texels and sampling, for sharing; empty for other nodes.
+    std::string imageSignature(const nodes::Node& node, bool flipGreen) const;
     const core::SourceManager* sources_;
     core::DiagnosticSink* sink_;
     bool flipGreen_;
-    std::unordered_map<Key, std::unique_ptr<GpuTexture>, KeyHash> textures_;
-    std::unordered_map<Key, std::unique_ptr<GpuTexture>, KeyHash> horizons_;
+    std::unordered_map<Key, std::shared_ptr<GpuTexture>, KeyHash> textures_;
+    std::unordered_map<std::string, std::shared_ptr<GpuTexture>> shared_;  ///< by imageSignature
+    std::unordered_map<HorizonKey, std::unique_ptr<GpuTexture>, HorizonKeyHash> horizons_;
     TextCache texts_;
 };
 

@@ -1,5 +1,6 @@
 // Upload-once and model-only-what-is-needed, observed through Renderer::statistics().
 #include <cstddef>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -114,6 +115,29 @@ TEST(RendererStatistics, ProgramsAreCompiledPerVariantUsed) {
     // Four PixelTextures, one USEd quad geometry plus one other.
     EXPECT_EQ(result.statistics.texturesUploaded, 4u);
     EXPECT_EQ(result.statistics.meshesUploaded, 2u);
+}
+
+// ImageTexture nodes that read the same file the same way share one texture and one horizon
+// map (the demo world's two stone shapes); another wrap mode is another texture.
+TEST(RendererStatistics, ImageTexturesOfOneFileAreUploadedOnce) {
+    if (!ensureGlContext()) return;
+    const std::string textures = std::string(BUMPVIEW_SOURCE_DIR) + "/worlds/textures/";
+    const auto shape = [&](float x, const std::string& colorUrl, const std::string& colorFields, bool normalMap) {
+        return "Transform { translation " + std::to_string(x) +
+               " 0 0 children Shape { appearance Appearance { material Material { }"
+               " texture ImageTexture { url \"" + colorUrl + "\" " + colorFields + " }" +
+               (normalMap ? " normalMap ImageTexture { url \"" + textures + "stones_normal_height.png\" }" : "") +
+               " } geometry Box { } } }\n";
+    };
+    auto world = loadWorldString("#X3D V3.3 utf8\nPROFILE Interchange\n" +
+                                 shape(-3, textures + "stones_color.png", "", true) +
+                                 shape(0, textures + "./stones_color.png", "", true) +
+                                 shape(3, textures + "stones_color.png", "repeatS FALSE", false));
+    ASSERT_EQ(world->world.shapes.size(), 3u) << world->messages();
+    const RenderResult result = renderWorld(*world, 64, 64, renderer::BumpMethod::SteepShadow);
+    EXPECT_EQ(result.glErrors, "");
+    // The repeating colour map, the clamped one, the normal map and its horizon map.
+    EXPECT_EQ(result.statistics.texturesUploaded, 4u) << world->messages();
 }
 
 // spec/rendering.md "Eye position": Material defaults under directional lights get a variant
