@@ -14,6 +14,7 @@ add_library(bumpview_imaging
   image.cpp
   image_io.cpp
   normal_map.cpp
+  oiio_loader.cpp
   pattern.cpp
   text_panel.cpp
 )
@@ -23,4 +24,16 @@ target_include_directories(bumpview_imaging PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bumpview>)
 target_link_libraries(bumpview_imaging
   PUBLIC bumpview::core
-  PRIVATE PkgConfig::BUMPVIEW_OIIO Freetype::Freetype bumpview::warnings bumpview::fuzz_coverage)
+  PRIVATE Freetype::Freetype ${CMAKE_DL_LIBS} bumpview::warnings bumpview::fuzz_coverage)
+
+# OpenImageIO lives in a module that bumpview_imaging dlopens on first use (imaging/oiio_api.h):
+# its ~260 shared libraries would otherwise load, and cost close to a second, in every process.
+add_library(bumpview_oiio MODULE oiio_module.cpp)
+target_include_directories(bumpview_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bumpview_oiio PRIVATE PkgConfig::BUMPVIEW_OIIO bumpview::warnings)
+set_target_properties(bumpview_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# Whatever links bumpview_imaging gets the module built, and finds it where this build put it.
+add_dependencies(bumpview_imaging bumpview_oiio)
+target_compile_definitions(bumpview_imaging PRIVATE
+  BUMPVIEW_OIIO_MODULE_PATH="$<TARGET_FILE:bumpview_oiio>"
+  BUMPVIEW_OIIO_MODULE_NAME="$<TARGET_FILE_NAME:bumpview_oiio>")

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <string>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include "core/assert.h"
 #include "core/diagnostics.h"
+#include "imaging/oiio_api.h"
 
 namespace bumpview::imaging {
 
@@ -27,9 +25,9 @@ Image contactSheet(const std::vector<Image>& images, const std::vector<std::stri
     const int strideX = cellWidth + 2 * options.padding;
     const int strideY = cellHeight + options.captionHeight + 2 * options.padding;
     constexpr float kBackground = 0.2f;
-    OIIO::ImageBuf sheet{OIIO::ImageSpec{usedColumns * strideX, rows * strideY, 3, OIIO::TypeDesc::FLOAT}};
-    OIIO::ImageBufAlgo::fill(sheet, {kBackground, kBackground, kBackground});
-    bool warned = false;
+    Image sheet{usedColumns * strideX, rows * strideY, 3, ColorEncoding::Srgb};
+    std::fill(sheet.pixels().begin(), sheet.pixels().end(), kBackground);
+    std::string captionFailure;
     for (int i = 0; i < count; ++i) {
         const Image& image = images[static_cast<std::size_t>(i)];
         const int left = (i % usedColumns) * strideX + options.padding + (cellWidth - image.width()) / 2;
@@ -39,34 +37,30 @@ Image contactSheet(const std::vector<Image>& images, const std::vector<std::stri
                 const float alpha = image.channels() == 2 || image.channels() == 4
                                         ? std::clamp(image.at(x, y, image.channels() - 1), 0.0f, 1.0f)
                                         : 1.0f;
-                float rgb[3];
                 for (int c = 0; c < 3; ++c) {
                     // Stored values are shown as they are: a normal map is data, not a colour to re-encode.
                     const float value = image.at(x, y, image.channels() < 3 ? 0 : c);
-                    rgb[c] = value * alpha + kBackground * (1.0f - alpha);
+                    sheet.at(left + x, top + y, c) = value * alpha + kBackground * (1.0f - alpha);
                 }
-                sheet.setpixel(left + x, top + y, rgb, 3);
             }
-        if (i >= static_cast<int>(labels.size()) || labels[static_cast<std::size_t>(i)].empty()) continue;
-        const int centreX = (i % usedColumns) * strideX + strideX / 2;
+        if (i >= static_cast<int>(labels.size()) || labels[static_cast<std::size_t>(i)].empty() ||
+            !captionFailure.empty())
+            continue;
+        const oiio::Api* module = oiio::api(&captionFailure);
+        if (module == nullptr) continue;
+        const int column = i % usedColumns;
         const int captionTop = (i / usedColumns) * strideY + options.padding + cellHeight;
-        const OIIO::ROI captionRoi{(i % usedColumns) * strideX, (i % usedColumns + 1) * strideX, captionTop,
-                                   captionTop + options.captionHeight + options.padding, 0, 1, 0, 3};
         const float white[3] = {1.0f, 1.0f, 1.0f};
-        if (!OIIO::ImageBufAlgo::render_text(sheet, centreX, captionTop + options.captionHeight / 2,
-                                             labels[static_cast<std::size_t>(i)], options.fontSize, options.font,
-                                             white, OIIO::ImageBufAlgo::TextAlignX::Center,
-                                             OIIO::ImageBufAlgo::TextAlignY::Center, 0, captionRoi)) {
-            std::string reason = sheet.geterror();
-            while (!reason.empty() && (reason.back() == '\n' || reason.back() == '.')) reason.pop_back();
-            if (sink && !warned)
-                sink->warning({}, "cannot render contact-sheet captions with font '" + options.font + "': " + reason);
-            warned = true;
-        }
+        captionFailure = module->drawText({sheet.pixels().data(), sheet.width(), sheet.height(), 3},
+                                          column * strideX + strideX / 2, captionTop + options.captionHeight / 2,
+                                          labels[static_cast<std::size_t>(i)], options.fontSize, options.font, white,
+                                          oiio::Align::Centre, oiio::Align::Centre, column * strideX,
+                                          (column + 1) * strideX, captionTop,
+                                          captionTop + options.captionHeight + options.padding);
     }
-    Image result{sheet.spec().width, sheet.spec().height, 3, ColorEncoding::Srgb};
-    sheet.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, result.pixels().data());
-    return result;
+    if (sink && !captionFailure.empty())
+        sink->warning({}, "cannot render contact-sheet captions with font '" + options.font + "': " + captionFailure);
+    return sheet;
 }
 
 }  // namespace bumpview::imaging

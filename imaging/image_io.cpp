@@ -10,91 +10,14 @@
 #include <system_error>
 #include <vector>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include "core/diagnostics.h"
+#include "imaging/oiio_api.h"
 
 namespace bumpview::imaging {
 namespace {
 
-// OpenImageIO keeps a per-thread error string that grows until it is read;
-// reading it here both clears it and gives the reason for the diagnostic.
-std::string firstLine(std::string text) {
-    const std::size_t end = text.find('\n');
-    if (end != std::string::npos) text.resize(end);
-    while (!text.empty() && (text.back() == '.' || text.back() == ' ')) text.pop_back();
-    if (!text.empty() && text.front() >= 'A' && text.front() <= 'Z' &&
-        !(text.size() > 1 && text[1] >= 'A' && text[1] <= 'Z'))
-        text.front() = static_cast<char>(text.front() - 'A' + 'a');
-    return text.empty() ? std::string{"unknown error"} : text;
-}
-
 void fail(core::DiagnosticSink& sink, core::SourceLoc where, std::string_view name, const std::string& reason) {
     sink.error(where, "cannot read image '" + std::string{name} + "': " + reason);
-}
-
-ColorEncoding encodingOf(const OIIO::ImageSpec& spec) {
-    std::string space = spec.get_string_attribute("oiio:ColorSpace");
-    std::transform(space.begin(), space.end(), space.begin(),
-                   [](unsigned char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c); });
-    if (space.find("linear") != std::string::npos) return ColorEncoding::Linear;
-    if (space.empty() && (spec.format == OIIO::TypeDesc::FLOAT || spec.format == OIIO::TypeDesc::HALF))
-        return ColorEncoding::Linear;
-    return ColorEncoding::Srgb;
-}
-
-// The header's size against the limits, before any pixel memory exists.
-bool withinLimits(std::int64_t width, std::int64_t height, int channels, const ImageLimits& limits,
-                  std::string_view name, core::DiagnosticSink& sink, core::SourceLoc where) {
-    if (width > limits.maxWidth || height > limits.maxHeight) {
-        fail(sink, where, name,
-             "image is " + std::to_string(width) + "x" + std::to_string(height) + ", larger than the limit " +
-                 std::to_string(limits.maxWidth) + "x" + std::to_string(limits.maxHeight));
-        return false;
-    }
-    const std::uint64_t bytes = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) *
-                                static_cast<std::uint64_t>(channels) * sizeof(float);
-    if (bytes > limits.maxBytes) {
-        fail(sink, where, name,
-             "image needs " + std::to_string(bytes) + " bytes, more than the limit " +
-                 std::to_string(limits.maxBytes));
-        return false;
-    }
-    return true;
-}
-
-std::optional<Image> readOpened(OIIO::ImageInput& input, std::string_view name, core::DiagnosticSink& sink,
-                                core::SourceLoc where, const ImageLimits& limits) {
-    const OIIO::ImageSpec& spec = input.spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-        fail(sink, where, name,
-             "image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
-                 std::to_string(spec.nchannels) + " channels)");
-        return std::nullopt;
-    }
-    if (spec.depth > 1) {
-        fail(sink, where, name, "volume images (depth " + std::to_string(spec.depth) + ") are not supported");
-        return std::nullopt;
-    }
-    const int channels = std::min(spec.nchannels, 4);
-    if (!withinLimits(spec.width, spec.height, channels, limits, name, sink, where)) return std::nullopt;
-    Image image{spec.width, spec.height, channels, encodingOf(spec)};
-    if (!input.read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image.pixels().data())) {
-        fail(sink, where, name, "corrupt image data: " + firstLine(input.geterror()));
-        OIIO::geterror();
-        return std::nullopt;
-    }
-    return image;
-}
-
-// PNG stores colour unassociated with alpha and OpenImageIO premultiplies it on
-// read (and divides on write) unless told otherwise. A normal map with height in
-// alpha must come through unchanged, so every read and write keeps alpha separate.
-OIIO::ImageSpec unassociatedAlphaConfig() {
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    return config;
 }
 
 // The formats bumpview reads, recognised by their first bytes (spec/imaging.md, "Formats").
@@ -158,51 +81,38 @@ std::optional<ClaimedSize> claimedSize(std::string_view format, std::span<const 
     return std::nullopt;
 }
 
-// Opens `name` with exactly the reader of `format`, through `proxy` when given (memory).
-std::unique_ptr<OIIO::ImageInput> openWith(std::string_view format, const std::string& name,
-                                           OIIO::Filesystem::IOProxy* proxy, std::string& reason) {
-    OIIO::ImageSpec config = unassociatedAlphaConfig();
-    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::create(format, false, &config);
-    if (!input) {
-        reason = firstLine(OIIO::geterror());
-        return nullptr;
-    }
-    // OpenImageIO 2.4's readers take the proxy from the config's "oiio:ioproxy" in open().
-    if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    if (proxy && !input->set_ioproxy(proxy)) {
-        reason = "the " + std::string{format} + " reader cannot read from memory";
-        return nullptr;
-    }
-    OIIO::ImageSpec spec;
-    if (!input->open(name, spec, config)) {
-        reason = firstLine(input->geterror());
-        OIIO::geterror();
-        return nullptr;
-    }
-    return input;
-}
-
-// Opens and reads with the one reader. OpenImageIO's readers can throw on malformed files
-// (the GIF reader threw std::length_error on a fuzzed header): that is a corrupt image too.
+// Reads with the one reader, in the OpenImageIO module: from the file `name`, or from `memory`
+// when it is not empty. A claimed size is checked before the reader sees the header.
 std::optional<Image> readWith(std::string_view format, std::span<const std::byte> head, const std::string& name,
-                              OIIO::Filesystem::IOProxy* proxy, core::DiagnosticSink& sink, core::SourceLoc where,
+                              std::span<const std::byte> memory, core::DiagnosticSink& sink, core::SourceLoc where,
                               const ImageLimits& limits) {
-    if (const std::optional<ClaimedSize> claimed = claimedSize(format, head);
-        claimed && !withinLimits(claimed->width, claimed->height, claimed->channels, limits, name, sink, where))
-        return std::nullopt;
-    try {
-        std::string reason;
-        std::unique_ptr<OIIO::ImageInput> input = openWith(format, name, proxy, reason);
-        if (!input) {
-            fail(sink, where, name, "not a readable image file (" + reason + ")");
+    const oiio::Limits moduleLimits{limits.maxWidth, limits.maxHeight, limits.maxBytes};
+    if (const std::optional<ClaimedSize> claimed = claimedSize(format, head)) {
+        const std::string violation = oiio::limitViolation(claimed->width, claimed->height, claimed->channels, moduleLimits);
+        if (!violation.empty()) {
+            fail(sink, where, name, violation);
             return std::nullopt;
         }
-        return readOpened(*input, name, sink, where, limits);
-    } catch (const std::exception& error) {
-        OIIO::geterror();
-        fail(sink, where, name, "corrupt image: the " + std::string{format} + " reader failed (" + error.what() + ")");
+    }
+    std::string unavailable;
+    const oiio::Api* module = oiio::api(&unavailable);
+    if (module == nullptr) {
+        fail(sink, where, name, unavailable);
         return std::nullopt;
     }
+    std::optional<Image> image;
+    const oiio::PixelSink pixels{&image, [](void* context, int width, int height, int channels, bool linear) {
+                                     auto& slot = *static_cast<std::optional<Image>*>(context);
+                                     slot.emplace(width, height, channels,
+                                                  linear ? ColorEncoding::Linear : ColorEncoding::Srgb);
+                                     return slot->pixels().data();
+                                 }};
+    const std::string reason = module->read(std::string{format}.c_str(), name, memory, moduleLimits, pixels);
+    if (!reason.empty()) {
+        fail(sink, where, name, reason);
+        return std::nullopt;
+    }
+    return image;
 }
 
 }  // namespace
@@ -234,8 +144,8 @@ std::optional<Image> loadImage(const std::filesystem::path& path, core::Diagnost
         fail(sink, where, name, "not a readable image file (not a " + std::string{kFormatList} + " file)");
         return std::nullopt;
     }
-    return readWith(*format, std::span{head.data(), static_cast<std::size_t>(file.gcount())}, name, nullptr, sink,
-                    where, limits);
+    return readWith(*format, std::span{head.data(), static_cast<std::size_t>(file.gcount())}, name, {}, sink, where,
+                    limits);
 }
 
 std::optional<Image> decodeImage(std::span<const std::byte> bytes, std::string_view displayName,
@@ -250,9 +160,8 @@ std::optional<Image> decodeImage(std::span<const std::byte> bytes, std::string_v
         fail(sink, where, displayName, "not a readable image file (not a " + std::string{kFormatList} + " file)");
         return std::nullopt;
     }
-    OIIO::Filesystem::IOMemReader reader{bytes.data(), bytes.size()};
-    return readWith(*format, bytes.first(std::min(bytes.size(), kHeaderBytes)), std::string{displayName}, &reader,
-                    sink, where, limits);
+    return readWith(*format, bytes.first(std::min(bytes.size(), kHeaderBytes)), std::string{displayName}, bytes, sink,
+                    where, limits);
 }
 
 bool savePng(const Image& image, const std::filesystem::path& path, core::DiagnosticSink& sink,
@@ -262,16 +171,17 @@ bool savePng(const Image& image, const std::filesystem::path& path, core::Diagno
         sink.error(where, "cannot write image '" + name + "': image is empty");
         return false;
     }
+    std::string unavailable;
+    const oiio::Api* module = oiio::api(&unavailable);
+    if (module == nullptr) {
+        sink.error(where, "cannot write image '" + name + "': " + unavailable);
+        return false;
+    }
     std::vector<unsigned char> bytes(image.pixels().size());
     std::transform(image.pixels().begin(), image.pixels().end(), bytes.begin(), quantize8);
-    std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create("png");
-    OIIO::ImageSpec spec{image.width(), image.height(), image.channels(), OIIO::TypeDesc::UINT8};
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (!output || !output->open(name, spec) || !output->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
-        !output->close()) {
-        const std::string reason = output ? output->geterror() : OIIO::geterror();
-        sink.error(where, "cannot write image '" + name + "': " + firstLine(reason));
-        OIIO::geterror();
+    const std::string reason = module->writePng(name, image.width(), image.height(), image.channels(), bytes.data());
+    if (!reason.empty()) {
+        sink.error(where, "cannot write image '" + name + "': " + reason);
         return false;
     }
     return true;

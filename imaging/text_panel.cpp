@@ -2,11 +2,9 @@
 
 #include <algorithm>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include "core/assert.h"
 #include "core/diagnostics.h"
+#include "imaging/oiio_api.h"
 
 namespace bumpview::imaging {
 
@@ -16,36 +14,35 @@ Image textPanel(const std::vector<std::string>& lines, const TextPanelOptions& o
         if (sink) sink->warning({}, "cannot render overlay text with font '" + options.font + "': " + reason);
         return Image{};
     };
+    std::string unavailable;
+    const oiio::Api* module = oiio::api(&unavailable);
+    if (module == nullptr) return fail(unavailable);
     // Lines are a fixed pitch apart so the panel does not jump as digits change.
     const int pitch = options.fontSize * 5 / 4;
     int width = 0;
     for (const std::string& line : lines) {
         if (line.empty()) continue;
-        const OIIO::ROI extent = OIIO::ImageBufAlgo::text_size(line, options.fontSize, options.font);
-        if (!extent.defined()) return fail("the font was not found");
-        width = std::max(width, extent.xend);
+        const int end = module->textWidth(line, options.fontSize, options.font);
+        if (end < 0) return fail("the font was not found");
+        width = std::max(width, end);
     }
     if (width == 0) return Image{};
     width += 2 * options.padding;
     const int height = pitch * static_cast<int>(lines.size()) + 2 * options.padding;
-    OIIO::ImageBuf panel{OIIO::ImageSpec{width, height, 4, OIIO::TypeDesc::FLOAT}};
-    const float background[4] = {0.0f, 0.0f, 0.0f, options.backgroundAlpha};
-    OIIO::ImageBufAlgo::fill(panel, background);
+    Image panel{width, height, 4, ColorEncoding::Srgb};
+    for (std::size_t i = 3; i < panel.pixels().size(); i += 4) panel.pixels()[i] = options.backgroundAlpha;
     const float white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
     for (std::size_t i = 0; i < lines.size(); ++i) {
         if (lines[i].empty()) continue;
-        // render_text's y is the baseline; the ascent is about 0.8 of the size for DejaVu.
+        // The baseline; the ascent is about 0.8 of the size for DejaVu.
         const int baseline = options.padding + static_cast<int>(i) * pitch + options.fontSize * 4 / 5;
-        if (!OIIO::ImageBufAlgo::render_text(panel, options.padding, baseline, lines[i], options.fontSize,
-                                             options.font, white)) {
-            std::string reason = panel.geterror();
-            while (!reason.empty() && (reason.back() == '\n' || reason.back() == '.')) reason.pop_back();
-            return fail(reason);
-        }
+        const std::string reason =
+            module->drawText({panel.pixels().data(), width, height, 4}, options.padding, baseline, lines[i],
+                             options.fontSize, options.font, white, oiio::Align::Start, oiio::Align::Start, 0, width,
+                             0, height);
+        if (!reason.empty()) return fail(reason);
     }
-    Image result{width, height, 4, ColorEncoding::Srgb};
-    panel.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, result.pixels().data());
-    return result;
+    return panel;
 }
 
 }  // namespace bumpview::imaging

@@ -42,6 +42,14 @@ add_test(NAME bumpview_render_unwritable COMMAND bumpview render ${PROJECT_SOURC
          --size 16x16 -o ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder/stones.png)
 set_tests_properties(bumpview_render_unwritable PROPERTIES PASS_REGULAR_EXPRESSION
   "bumpview render: error: cannot write image '[^']*no_such_folder/stones\\.png': ")
+# OpenImageIO is a module loaded on first use (spec/imaging.md, "Loading OpenImageIO"): without it,
+# images fail with the reason, and the programs do not link it.
+add_test(NAME bumpview_render_without_image_module COMMAND bumpview render
+         ${PROJECT_SOURCE_DIR}/tests/data/conform/stones.x3dv --size 16x16 -o ${CMAKE_CURRENT_BINARY_DIR}/unwritten.png)
+set_tests_properties(bumpview_render_without_image_module PROPERTIES
+  ENVIRONMENT "BUMPVIEW_OIIO_MODULE=${CMAKE_CURRENT_BINARY_DIR}/no_such_module.so"
+  PASS_REGULAR_EXPRESSION "warning: cannot load any url of 'ImageTexture', the shape is drawn untextured; cannot read image '[^']*stones_color\\.png': the image library cannot be loaded \\([^)]*no_such_module\\.so[^)]*\\).*bumpview render: error: cannot write image '[^']*unwritten\\.png': the image library cannot be loaded")
+add_test(NAME bumpview_links_no_openimageio COMMAND sh -c "! ldd \"$1\" | grep -i openimageio" sh $<TARGET_FILE:bumpview>)
 # `convert` into another folder rewrites relative URLs (spec/nodes.md, "Conversion"): the output
 # finds its textures, EXTERNPROTO files and Inlines, which `check` would report missing.
 set(convert_urls ${CMAKE_CURRENT_BINARY_DIR}/convert_urls)
