@@ -129,8 +129,8 @@ std::string drawText(const Canvas& canvas, int x, int y, const std::string& text
                                                     : OIIO::ImageBufAlgo::TextAlignX::Left;
     const auto textAlignY = alignY == Align::Centre ? OIIO::ImageBufAlgo::TextAlignY::Center
                                                     : OIIO::ImageBufAlgo::TextAlignY::Baseline;
-    if (OIIO::ImageBufAlgo::render_text(buffer, x, y, text, size, font, OIIO::cspan<float>{colour, static_cast<OIIO::cspan<float>::size_type>(canvas.channels)},
-                                        textAlignX, textAlignY, 0, clip))
+    const OIIO::cspan<float> textColour{colour, static_cast<OIIO::cspan<float>::size_type>(canvas.channels)};
+    if (OIIO::ImageBufAlgo::render_text(buffer, x, y, text, size, font, textColour, textAlignX, textAlignY, 0, clip))
         return {};
     std::string reason = buffer.geterror();
     while (!reason.empty() && (reason.back() == '\n' || reason.back() == '.')) reason.pop_back();

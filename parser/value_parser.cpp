@@ -475,10 +475,31 @@ bool ValueParser::readMulti(std::vector<T>& out) {
                 return true;
             }
         }
+        const char* first = lexer_.position();
         while (!lexer_.atEnd()) {
             T value{};
-            if (!readValue(value)) return false;
+            const char* next = nullptr;
+            if constexpr (kHasFastPath<T>) next = fastElement(lexer_.position(), lexer_.end(), value);
+            if (next != nullptr) {
+                lexer_.setPosition(next);
+            } else if (!readValue(value)) {
+                return false;
+            }
             out.push_back(std::move(value));
+            if constexpr (kHasFastPath<T>) {
+                // As in the classic loop below: the rest on several threads, else one reservation.
+                if (out.size() == 64) {
+                    const char* here = lexer_.position();
+                    if (const char* end = readRestInParallel(here, out); end != nullptr) {
+                        lexer_.setPosition(end);
+                        return true;
+                    }
+                    const auto perValue = static_cast<double>(here - first) / 64.0;
+                    const auto estimate = static_cast<std::size_t>(static_cast<double>(lexer_.end() - here) / perValue);
+                    out.reserve(64 + estimate + estimate / 32 + 16);
+                    core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+                }
+            }
         }
         return true;
     }
@@ -543,15 +564,19 @@ bool ValueParser::readMulti(std::vector<T>& out) {
 // serial reader reads, with the same functions (readNumber), and must hold exactly the counted
 // numbers, so the result is the serial one bit for bit. Anything else (a comment, a word, a number the
 // serial reader rejects, no ']') leaves `out` as it was and returns nullptr: the serial loop
-// goes on and reports exactly what it always did. Returns the ']' otherwise.
+// goes on and reports exactly what it always did. Returns the ']' otherwise. In the XML syntax
+// the value ends with the text (an attribute) instead of at a ']', and that end is returned.
 template <class T>
 const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& out) {
     using Number = typename Numbers<T>::Number;
     constexpr std::size_t kCount = Numbers<T>::kCount;
     static_assert(sizeof(T) == kCount * sizeof(Number) && std::is_trivially_copyable_v<T>);
     const auto left = static_cast<std::size_t>(lexer_.end() - here);
-    // Small values (most of them) end within two pieces: one memchr, no thread.
-    if (threads_ < 2 || std::memchr(here, ']', std::min(left, 2 * minPieceBytes_)) != nullptr) return nullptr;
+    // Small values (most of them) end within two pieces: one memchr (classic) or the attribute's
+    // length (XML, where the value ends with the text), no thread.
+    const bool xml = syntax_ == ValueSyntax::Xml;
+    const std::size_t near = std::min(left, 2 * minPieceBytes_);
+    if (threads_ < 2 || (xml ? left < 2 * minPieceBytes_ : std::memchr(here, ']', near) != nullptr)) return nullptr;
 
     // Pass 1. Chunk c starts at the first separator in the minPieceBytes_ bytes from
     // here + c * minPieceBytes_, or at the end of the text (a longer run without one is no list
@@ -579,8 +604,10 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
             const char* begin = chunkBegin(chunk);
             const char* end = chunkBegin(chunk + 1);
             if (begin != nullptr && end != nullptr) {
+                // XML: the text's end closes the value (a ']' in it is a token the readers refuse).
                 const auto* bracket =
-                    static_cast<const char*>(std::memchr(begin, ']', static_cast<std::size_t>(end - begin)));
+                    xml ? (chunk + 1 == chunks ? end : nullptr)
+                        : static_cast<const char*>(std::memchr(begin, ']', static_cast<std::size_t>(end - begin)));
                 brackets[chunk] = bracket;
                 begins[chunk] = begin;
                 counts[chunk] = countTokens(begin, static_cast<std::size_t>((bracket != nullptr ? bracket : end) - begin));

@@ -5,6 +5,7 @@
 
 #include <pugixml.hpp>
 
+#include "core/parallel.h"
 #include "parser/lexer.h"
 #include "parser/value_parser.h"
 
@@ -119,6 +120,9 @@ private:
         lexer.setCommentsAllowed(false);
         lexer.setEndDescription("end of attribute");
         ValueParser parser{lexer, sink_, ValueSyntax::Xml};
+        const LoadOptions& options = builder_.options();
+        parser.setParallel(options.parallelPieceBytes,
+                           options.valueThreads > 0 ? options.valueThreads : core::hardwareThreads());
         return parser.parse(type, fieldName, out);
     }
 

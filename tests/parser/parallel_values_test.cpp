@@ -1,6 +1,7 @@
-// Big classic numeric MF values parsed in pieces on several threads (parser/value_parser.cpp,
-// spec/limits.md "Big numeric values") must give exactly the serial result: the same value
-// bits, the same diagnostics and the same position after the value.
+// Big numeric MF values parsed in pieces on several threads (parser/value_parser.cpp,
+// spec/limits.md "Big numeric values"), classic fields and X3D XML attributes alike, must give
+// exactly the serial result: the same value bits, the same diagnostics and the same position
+// after the value.
 #include <cstring>
 #include <random>
 #include <string>
@@ -29,12 +30,15 @@ struct Parsed {
     std::size_t parallelValues = 0;
 };
 
-Parsed parse(const std::string& text, FieldType type, std::size_t threads) {
+// Classic text is followed by another token (the value must end at its ']'); an XML attribute
+// value is the whole text.
+Parsed parse(const std::string& text, FieldType type, std::size_t threads, ValueSyntax syntax = ValueSyntax::Classic) {
     core::SourceManager sources;
-    const std::uint32_t id = sources.add("<in>", text + " next");
+    const std::uint32_t id = sources.add("<in>", syntax == ValueSyntax::Xml ? text : text + " next");
     core::DiagnosticList sink;
     Lexer lexer{sources.file(id).text(), id};
-    ValueParser parser{lexer, sink, ValueSyntax::Classic};
+    if (syntax == ValueSyntax::Xml) lexer.setCommentsAllowed(false);
+    ValueParser parser{lexer, sink, syntax};
     parser.setParallel(kPieceBytes, threads);
     Parsed parsed;
     parsed.ok = parser.parse(type, "f", parsed.value);
@@ -54,9 +58,10 @@ bool sameBits(const FieldValue& a, const FieldValue& b) {
 
 // Compares the parse on `threads` threads with the serial one; returns the parallel result.
 template <class T>
-Parsed expectSameAsSerial(const std::string& text, FieldType type, std::size_t threads) {
-    const Parsed serial = parse(text, type, 1);
-    const Parsed parallel = parse(text, type, threads);
+Parsed expectSameAsSerial(const std::string& text, FieldType type, std::size_t threads,
+                          ValueSyntax syntax = ValueSyntax::Classic) {
+    const Parsed serial = parse(text, type, 1, syntax);
+    const Parsed parallel = parse(text, type, threads, syntax);
     EXPECT_EQ(serial.parallelValues, 0u);
     EXPECT_EQ(parallel.ok, serial.ok);
     EXPECT_EQ(parallel.diagnostics, serial.diagnostics);
@@ -119,7 +124,7 @@ struct NumericType {
     FieldType type;
     std::size_t numbersPerValue;
     bool integer;
-    Parsed (*check)(const std::string&, FieldType, std::size_t);
+    Parsed (*check)(const std::string&, FieldType, std::size_t, ValueSyntax);
 };
 
 constexpr NumericType kTypes[] = {
@@ -138,22 +143,35 @@ constexpr NumericType kTypes[] = {
     {"MFRotation", FieldType::MFRotation, 4, false, expectSameAsSerial<nodes::Rotation>},
 };
 
-TEST(ParallelValues, RandomFieldsOfEveryNumericTypeEqualTheSerialParse) {
+// The same as an X3D XML attribute value: the field's text without its brackets.
+std::string attribute(const std::string& field) { return field.substr(1, field.size() - 2); }
+
+// Random fields of every numeric type, `seeds` of each, on 2, 3, 4 and 7 threads.
+void expectRandomFieldsParallel(ValueSyntax syntax, unsigned seeds) {
     for (const NumericType& t : kTypes) {
         SCOPED_TRACE(t.name);
-        for (unsigned seed = 1; seed <= 6; ++seed) {
+        for (unsigned seed = 1; seed <= seeds; ++seed) {
             SCOPED_TRACE("seed " + std::to_string(seed));
             TextMaker maker{seed};
             const std::size_t values = 300 + maker.pick(1500);
             const std::string text = field(numbers(maker, values * t.numbersPerValue, t.integer), maker);
             for (const std::size_t threads : {2u, 3u, 4u, 7u}) {
                 SCOPED_TRACE("threads " + std::to_string(threads));
-                const Parsed parsed = t.check(text, t.type, threads);
+                const Parsed parsed =
+                    t.check(syntax == ValueSyntax::Xml ? attribute(text) : text, t.type, threads, syntax);
                 EXPECT_TRUE(parsed.ok) << parsed.diagnostics;
                 EXPECT_EQ(parsed.parallelValues, 1u);
             }
         }
     }
+}
+
+TEST(ParallelValues, RandomFieldsOfEveryNumericTypeEqualTheSerialParse) {
+    expectRandomFieldsParallel(ValueSyntax::Classic, 6);
+}
+
+TEST(ParallelValues, RandomXmlAttributesOfEveryNumericTypeEqualTheSerialParse) {
+    expectRandomFieldsParallel(ValueSyntax::Xml, 3);
 }
 
 TEST(ParallelValues, SmallFieldsStaySerial) {
@@ -169,7 +187,7 @@ TEST(ParallelValues, CountNotAMultipleOfTheComponentsGivesTheSerialError) {
         SCOPED_TRACE(t.name);
         TextMaker maker{11};
         const std::string text = field(numbers(maker, 1000 * t.numbersPerValue + 1, t.integer), maker);
-        const Parsed parsed = t.check(text, t.type, 3);
+        const Parsed parsed = t.check(text, t.type, 3, ValueSyntax::Classic);
         EXPECT_FALSE(parsed.ok);
         EXPECT_NE(parsed.diagnostics.find("found ']'"), std::string::npos) << parsed.diagnostics;
         EXPECT_EQ(parsed.parallelValues, 0u);
@@ -199,7 +217,7 @@ TEST(ParallelValues, BadNumbersInAnyPieceGiveTheSerialDiagnostics) {
             for (const std::size_t at : placements(base.size())) {
                 SCOPED_TRACE(token + " at number " + std::to_string(at));
                 TextMaker separators{static_cast<unsigned>(at)};
-                const Parsed parsed = t.check(field(base, separators, {{at, token}}), t.type, 2);
+                const Parsed parsed = t.check(field(base, separators, {{at, token}}), t.type, 2, ValueSyntax::Classic);
                 // Pieces are kept exactly when the serial parse has nothing to say.
                 EXPECT_EQ(parsed.parallelValues, parsed.diagnostics.empty() ? 1u : 0u);
                 if (token == "abc") {
@@ -229,6 +247,22 @@ TEST(ParallelValues, MissingCloseBracketGivesTheSerialError) {
     const Parsed parsed = expectSameAsSerial<std::int32_t>(text, FieldType::MFInt32, 2);
     EXPECT_FALSE(parsed.ok);
     EXPECT_EQ(parsed.parallelValues, 0u);
+}
+
+TEST(ParallelValues, BadTokensInXmlAttributesGiveTheSerialDiagnostics) {
+    TextMaker maker{31};
+    const std::vector<std::string> base = numbers(maker, 3 * 900, false);
+    // '#' is no comment in XML and ']' no end: both are bad numbers there.
+    for (const char* token : {"abc", "1e40", "#", "]", "[", "1..2"}) {
+        for (const std::size_t at : placements(base.size())) {
+            SCOPED_TRACE(std::string{token} + " at number " + std::to_string(at));
+            TextMaker separators{static_cast<unsigned>(at)};
+            const Parsed parsed = expectSameAsSerial<glm::vec3>(attribute(field(base, separators, {{at, token}})),
+                                                                FieldType::MFVec3f, 2, ValueSyntax::Xml);
+            EXPECT_FALSE(parsed.diagnostics.empty());
+            EXPECT_EQ(parsed.parallelValues, 0u);
+        }
+    }
 }
 
 // A whole world: the same node tree and the same diagnostics, including one after the big
