@@ -1,10 +1,13 @@
 #include "parser/xml_reader.h"
 
 #include <algorithm>
+#include <cstring>
+#include <memory>
 #include <vector>
 
 #include <pugixml.hpp>
 
+#include "core/huge_pages.h"
 #include "core/parallel.h"
 #include "parser/lexer.h"
 #include "parser/value_parser.h"
@@ -27,15 +30,28 @@ enum class Target {
     OpenField,  ///< Child of <fieldValue> or an interface <field>: the field already open.
 };
 
+struct HugePageDeleter {
+    std::size_t bytes;
+    void operator()(char* p) const noexcept { core::freeHugePageBlock(p, bytes); }
+};
+
 class XmlReader {
 public:
     XmlReader(std::string_view text, std::uint32_t fileId, SceneBuilder& builder)
         : text_{text}, file_{fileId}, builder_{builder}, sink_{builder.sink()} {}
 
     void read() {
+        // pugixml parses a copy of the text in place (the text itself stays for locations and raw
+        // attribute values). Its own copy came from malloc in 4 KiB pages, a page fault each (21 000
+        // for the 87 MB grid mesh); this one is whole huge pages. Declared first: it outlives the
+        // document.
+        const std::size_t copyBytes = core::hugePageRoundUp(text_.size());
+        const std::unique_ptr<char, HugePageDeleter> copy{static_cast<char*>(core::allocateHugePageBlock(copyBytes)),
+                                                          HugePageDeleter{copyBytes}};
+        std::memcpy(copy.get(), text_.data(), text_.size());
         pugi::xml_document document;
         const pugi::xml_parse_result result =
-            document.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
+            document.load_buffer_inplace(copy.get(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
         if (!result) {
             // The document keeps what was read before the problem; that part is still used.
             sink_.error(at(static_cast<std::ptrdiff_t>(result.offset)),
