@@ -27,6 +27,13 @@ constexpr std::size_t hugePageRoundUp(std::size_t bytes) {
 void* allocateHugePageBlock(std::size_t bytes, std::size_t alignment = __STDCPP_DEFAULT_NEW_ALIGNMENT__);
 void freeHugePageBlock(void* p, std::size_t bytes, std::size_t alignment = __STDCPP_DEFAULT_NEW_ALIGNMENT__) noexcept;
 
+/// Frees a block from allocateHugePageBlock() of `bytes` (default alignment): the deleter of a
+/// std::unique_ptr that owns one.
+struct HugePageBlockDeleter {
+    std::size_t bytes = 0;
+    void operator()(void* p) const noexcept { freeHugePageBlock(p, bytes); }
+};
+
 /// Grows the main malloc heap by `reserveBytes` at once and advises huge pages for it, so the
 /// small allocations made afterwards by this thread (ours and the GL driver's: llvmpipe's
 /// buffer objects, vertex arrays and per-frame bin memory) fault 2 MiB at a time and are

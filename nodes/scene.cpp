@@ -41,7 +41,7 @@ Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
         const std::size_t bytes = core::hugePageRoundUp(wanted * sizeof(Node));
         static_assert(alignof(Node) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
         auto* memory = static_cast<std::byte*>(core::allocateHugePageBlock(bytes));
-        blocks_.push_back({std::unique_ptr<std::byte[], BlockDeleter>{memory, BlockDeleter{bytes}},
+        blocks_.push_back({std::unique_ptr<std::byte[], core::HugePageBlockDeleter>{memory, {bytes}},
                            bytes / sizeof(Node), 0});
     }
     NodeBlock& block = blocks_.back();
@@ -50,8 +50,6 @@ Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
     ++nodeCount_;
     return *node;
 }
-
-void Scene::BlockDeleter::operator()(std::byte* p) const noexcept { core::freeHugePageBlock(p, bytes); }
 
 Scene::FieldArena::~FieldArena() {
     for (const Chunk& chunk : chunks_) core::freeHugePageBlock(chunk.bytes, chunk.size);

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/huge_pages.h"
 #include "core/source_file.h"
 #include "nodes/field_types.h"
 #include "nodes/node.h"
@@ -136,12 +137,8 @@ private:
     /// Nodes live in blocks that double in size (16 up to about 65536 nodes), so a big world costs
     /// a few allocations instead of one per few nodes; they never move. Blocks of 2 MiB and more
     /// are whole huge pages (core::allocateHugePageBlock).
-    struct BlockDeleter {
-        std::size_t bytes = 0;
-        void operator()(std::byte* p) const noexcept;
-    };
     struct NodeBlock {
-        std::unique_ptr<std::byte[], BlockDeleter> bytes;
+        std::unique_ptr<std::byte[], core::HugePageBlockDeleter> bytes;
         std::size_t capacity = 0;
         std::size_t used = 0;
     };

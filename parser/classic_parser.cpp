@@ -2,7 +2,6 @@
 
 #include <cstring>
 
-#include "core/parallel.h"
 #include "parser/value_parser.h"
 
 namespace bumpview::parser {
@@ -25,9 +24,7 @@ class ClassicParser {
 public:
     ClassicParser(Lexer& lexer, SceneBuilder& builder)
         : lexer_{lexer}, builder_{builder}, sink_{builder.sink()}, values_{lexer, builder.sink(), ValueSyntax::Classic} {
-        const LoadOptions& options = builder.options();
-        values_.setParallel(options.parallelPieceBytes,
-                            options.valueThreads > 0 ? options.valueThreads : core::hardwareThreads());
+        values_.setParallel(builder.options().parallelPieceBytes, builder.options().threadsForValues());
     }
 
     void parseScene() {

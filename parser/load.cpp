@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/parallel.h"
 #include "parser/classic_parser.h"
 #include "parser/gzip.h"
 #include "parser/lexer.h"
@@ -12,6 +13,8 @@
 #include "parser/xml_reader.h"
 
 namespace bumpview::parser {
+
+std::size_t LoadOptions::threadsForValues() const { return valueThreads > 0 ? valueThreads : core::hardwareThreads(); }
 
 namespace {
 

@@ -20,10 +20,13 @@ struct LoadOptions {
     std::uint64_t maxProtoExpansionNodes = 4000000;  ///< Nodes created by PROTO expansion, per load.
     std::uint64_t maxDecompressedBytes = 2ull << 30; ///< gzip output limit.
     std::uint32_t maxDecompressionRatio = 250;       ///< gzip output/input ratio limit (deflate reaches 1032:1 at most).
-    /// Numeric MF values of the classic encoding are parsed in pieces of at least this many bytes
-    /// on several threads (spec/limits.md, "Big numeric values"): values under 2 pieces stay serial.
+    /// Big numeric MF values (classic fields, X3D XML attributes) are parsed in pieces of at least
+    /// this many bytes on several threads (spec/limits.md, "Big numeric values"): values under 2
+    /// pieces stay serial.
     std::size_t parallelPieceBytes = std::size_t{512} << 10;
     std::uint32_t valueThreads = 0;  ///< Threads for those pieces: 0 = the hardware's (at most 8), 1 = serial.
+    /// valueThreads with 0 resolved to the hardware's count.
+    std::size_t threadsForValues() const;
 };
 
 /// Loads a world from a file: VRML 2.0, X3D classic or X3D XML, each possibly

@@ -41,12 +41,12 @@ std::shared_ptr<MappedFile> MappedFile::open(const std::string& path) {
     const auto size = static_cast<std::size_t>(info.st_size);
     if (size == 0) {
         ::close(fd);
-        return std::shared_ptr<MappedFile>{new MappedFile{nullptr, 0, Buffer{nullptr, BufferDeleter{0}}}};
+        return std::shared_ptr<MappedFile>{new MappedFile{nullptr, 0, Buffer{nullptr, core::HugePageBlockDeleter{0}}}};
     }
     if (size <= kMaxReadBytes) {
         // Huge pages: the read() of a 19 MB world otherwise faulted 4 700 fresh 4 KiB pages.
         const std::size_t bytes = core::hugePageRoundUp(size);
-        Buffer owned{static_cast<char*>(core::allocateHugePageBlock(bytes)), BufferDeleter{bytes}};
+        Buffer owned{static_cast<char*>(core::allocateHugePageBlock(bytes)), core::HugePageBlockDeleter{bytes}};
         std::size_t done = 0;
         const bool ok = readAll(fd, owned.get(), size, done);
         ::close(fd);
@@ -58,10 +58,8 @@ std::shared_ptr<MappedFile> MappedFile::open(const std::string& path) {
     ::close(fd);  // the mapping keeps the file referenced
     if (data == MAP_FAILED) return nullptr;
     ::madvise(data, size, MADV_SEQUENTIAL);
-    return std::shared_ptr<MappedFile>{new MappedFile{static_cast<const char*>(data), size, Buffer{nullptr, BufferDeleter{0}}}};
+    return std::shared_ptr<MappedFile>{new MappedFile{static_cast<const char*>(data), size, Buffer{nullptr, core::HugePageBlockDeleter{0}}}};
 }
-
-void MappedFile::BufferDeleter::operator()(char* p) const noexcept { core::freeHugePageBlock(p, bytes); }
 
 MappedFile::~MappedFile() {
     if (mapped()) ::munmap(const_cast<char*>(data_), size_);

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/huge_pages.h"
+
 namespace bumpview::parser {
 
 /// The bytes of a regular file, read-only. Files up to kMaxReadBytes are read into memory, so
@@ -35,11 +37,7 @@ public:
     void releaseBetween(std::size_t begin, std::size_t end) const;
 
 private:
-    struct BufferDeleter {
-        std::size_t bytes = 0;
-        void operator()(char* p) const noexcept;
-    };
-    using Buffer = std::unique_ptr<char[], BufferDeleter>;
+    using Buffer = std::unique_ptr<char[], core::HugePageBlockDeleter>;
     MappedFile(const char* data, std::size_t size, Buffer owned)
         : data_{data}, size_{size}, owned_{std::move(owned)} {}
     const char* data_;

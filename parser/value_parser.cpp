@@ -266,6 +266,16 @@ std::size_t countTokens(const char* p, std::size_t n) {
     return count;
 }
 
+// Reserves `out` once for the values in [here, last) at the density of the first 64, which took
+// [first, here): big arrays then grow without copies.
+template <class T>
+void reserveAtDensity(std::vector<T>& out, const char* first, const char* here, const char* last) {
+    const auto perValue = static_cast<double>(here - first) / 64.0;
+    const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
+    out.reserve(64 + estimate + estimate / 32 + 16);
+    if constexpr (!std::is_same_v<T, bool>) core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+}
+
 }  // namespace
 
 void ValueParser::setParallel(std::size_t minPieceBytes, std::size_t threads) {
@@ -494,10 +504,7 @@ bool ValueParser::readMulti(std::vector<T>& out) {
                         lexer_.setPosition(end);
                         return true;
                     }
-                    const auto perValue = static_cast<double>(here - first) / 64.0;
-                    const auto estimate = static_cast<std::size_t>(static_cast<double>(lexer_.end() - here) / perValue);
-                    out.reserve(64 + estimate + estimate / 32 + 16);
-                    core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+                    reserveAtDensity(out, first, here, lexer_.end());
                 }
             }
         }
@@ -538,7 +545,6 @@ bool ValueParser::readMulti(std::vector<T>& out) {
             // Reserve once from the density of the first values, so big arrays grow without copies.
             if (out.size() == 64) {
                 const char* here = lexer_.position();
-                const auto perValue = static_cast<double>(here - first) / 64.0;
                 if constexpr (!std::is_same_v<T, bool>) {
                     // The rest up to the ']' on several threads; when that fails the loop goes on from here.
                     if (const char* close = readRestInParallel(here, out); close != nullptr) {
@@ -548,10 +554,7 @@ bool ValueParser::readMulti(std::vector<T>& out) {
                     }
                 }
                 const void* close = std::memchr(here, ']', static_cast<std::size_t>(lexer_.end() - here));
-                const char* last = close != nullptr ? static_cast<const char*>(close) : lexer_.end();
-                const auto estimate = static_cast<std::size_t>(static_cast<double>(last - here) / perValue);
-                out.reserve(64 + estimate + estimate / 32 + 16);
-                if constexpr (!std::is_same_v<T, bool>) core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+                reserveAtDensity(out, first, here, close != nullptr ? static_cast<const char*>(close) : lexer_.end());
             }
         }
     }

@@ -8,7 +8,6 @@
 #include <pugixml.hpp>
 
 #include "core/huge_pages.h"
-#include "core/parallel.h"
 #include "parser/lexer.h"
 #include "parser/value_parser.h"
 
@@ -30,11 +29,6 @@ enum class Target {
     OpenField,  ///< Child of <fieldValue> or an interface <field>: the field already open.
 };
 
-struct HugePageDeleter {
-    std::size_t bytes;
-    void operator()(char* p) const noexcept { core::freeHugePageBlock(p, bytes); }
-};
-
 class XmlReader {
 public:
     XmlReader(std::string_view text, std::uint32_t fileId, SceneBuilder& builder)
@@ -46,8 +40,8 @@ public:
         // for the 87 MB grid mesh); this one is whole huge pages. Declared first: it outlives the
         // document.
         const std::size_t copyBytes = core::hugePageRoundUp(text_.size());
-        const std::unique_ptr<char, HugePageDeleter> copy{static_cast<char*>(core::allocateHugePageBlock(copyBytes)),
-                                                          HugePageDeleter{copyBytes}};
+        const std::unique_ptr<char[], core::HugePageBlockDeleter> copy{
+            static_cast<char*>(core::allocateHugePageBlock(copyBytes)), core::HugePageBlockDeleter{copyBytes}};
         std::memcpy(copy.get(), text_.data(), text_.size());
         pugi::xml_document document;
         const pugi::xml_parse_result result =
@@ -136,9 +130,7 @@ private:
         lexer.setCommentsAllowed(false);
         lexer.setEndDescription("end of attribute");
         ValueParser parser{lexer, sink_, ValueSyntax::Xml};
-        const LoadOptions& options = builder_.options();
-        parser.setParallel(options.parallelPieceBytes,
-                           options.valueThreads > 0 ? options.valueThreads : core::hardwareThreads());
+        parser.setParallel(builder_.options().parallelPieceBytes, builder_.options().threadsForValues());
         return parser.parse(type, fieldName, out);
     }
 

@@ -33,6 +33,9 @@ bool hasScheme(const std::string& url) {
                        [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.'; });
 }
 
+// A url with a scheme other than file: (http:, urn:, data:, ...): never read, kept as it is.
+bool remoteUrl(const std::string& url) { return hasScheme(url) && url.rfind("file:", 0) != 0; }
+
 std::filesystem::path resolveUrl(const std::string& url, const std::filesystem::path& base) {
     std::string path = url;
     if (path.rfind("file://", 0) == 0) path = path.substr(7);
@@ -101,7 +104,7 @@ std::string TextureCache::imageSignature(const nodes::Node& node, bool flipGreen
     const std::filesystem::path base = baseDirectory(node);
     if (const auto* urls = node.find<nodes::MFString>("url"))
         for (const std::string& url : *urls)
-            signature += (hasScheme(url) && url.rfind("file:", 0) != 0 ? url : resolveUrl(url, base).lexically_normal().string()) + '\n';
+            signature += (remoteUrl(url) ? url : resolveUrl(url, base).lexically_normal().string()) + '\n';
     const auto* alphaChannel = node.find<nodes::SFString>("alphaChannel");
     const auto* repeatS = node.find<nodes::SFBool>("repeatS");
     const auto* repeatT = node.find<nodes::SFBool>("repeatT");
@@ -137,7 +140,7 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
         const std::filesystem::path base = baseDirectory(node);
         std::string reasons;
         for (const std::string& url : urls ? *urls : nodes::MFString{}) {
-            if (hasScheme(url) && url.rfind("file:", 0) != 0) {
+            if (remoteUrl(url)) {
                 reasons += "; '" + url + "': only local files are read";
                 continue;
             }
