@@ -54,6 +54,18 @@ std::string readOpened(OIIO::ImageInput& input, const Limits& limits, const Pixe
     return {};
 }
 
+// OpenImageIO 2.4's IOMemReader checks an offset with `size + size_t(offset) > buffer size`, which a
+// negative offset wraps past: a BMP whose pixel-data offset is 0xfffffffe made it copy from two
+// bytes before the buffer (the image fuzzer, ASan). Reads before the start (or from nowhere) give
+// nothing, as past the end does.
+class BoundedMemReader final : public OIIO::Filesystem::IOMemReader {
+public:
+    using IOMemReader::IOMemReader;
+    size_t pread(void* buf, size_t size, int64_t offset) override {
+        return offset < 0 ? 0 : IOMemReader::pread(buf, size, offset);
+    }
+};
+
 // PNG stores colour unassociated with alpha and OpenImageIO premultiplies it on
 // read (and divides on write) unless told otherwise. A normal map with height in
 // alpha must come through unchanged, so every read and write keeps alpha separate.
@@ -92,7 +104,7 @@ std::unique_ptr<OIIO::ImageInput> openWith(const char* format, const std::string
 std::string read(const char* format, const std::string& name, std::span<const std::byte> memory, const Limits& limits,
                  const PixelSink& sink) {
     try {
-        OIIO::Filesystem::IOMemReader reader{memory.data(), memory.size()};
+        BoundedMemReader reader{memory.data(), memory.size()};
         std::string reason;
         std::unique_ptr<OIIO::ImageInput> input = openWith(format, name, memory.empty() ? nullptr : &reader, reason);
         if (!input) return "not a readable image file (" + reason + ")";

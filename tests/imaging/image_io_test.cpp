@@ -156,6 +156,19 @@ TEST_F(ImageIoTest, BmpSizeIsCheckedBeforeTheReaderOpens) {
                               "': image is 20000x3, larger than the limit 16384x16384");
 }
 
+// A BMP whose pixel data starts at offset 0xfffffffe (-2): OpenImageIO's memory reader copied
+// from before the buffer (found by image_fuzzer; the sanitizer build reports the overflow). Read
+// from memory it is a corrupt image, with one error.
+TEST_F(ImageIoTest, BmpPixelOffsetBeforeTheStartIsACorruptImage) {
+    std::ifstream in{std::string{BUMPVIEW_SOURCE_DIR} + "/tests/fuzz/seeds/image_fuzzer/bmp_negative_offset.bmp",
+                     std::ios::binary};
+    const std::string bytes{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+    ASSERT_EQ(bytes.substr(0, 2), "BM");
+    core::DiagnosticList list;
+    EXPECT_FALSE(decodeImage(std::as_bytes(std::span{bytes.data(), bytes.size()}), "offset.bmp", list, where()));
+    EXPECT_NE(only(list).find("error: cannot read image 'offset.bmp': "), std::string::npos) << only(list);
+}
+
 TEST_F(ImageIoTest, LimitsAreConfigurable) {
     Image image{8, 8, 1};
     core::DiagnosticList list;
