@@ -1,9 +1,11 @@
 #include "nodes/scene.h"
 
 #include <algorithm>
+#include <iterator>
 #include <memory>
 #include <new>
 
+#include "core/assert.h"
 #include "core/huge_pages.h"
 
 namespace bumpview::nodes {
@@ -77,6 +79,20 @@ void* Scene::FieldArena::do_allocate(std::size_t bytes, std::size_t alignment) {
 Node* Scene::findDef(std::string_view name) const {
     const auto it = defs_.find(std::string{name});
     return it == defs_.end() ? nullptr : it->second;
+}
+
+void Scene::absorb(std::unique_ptr<Scene> part) {
+    BUMPVIEW_ASSERT(part->protos_.empty() && part->imports_.empty() && part->exports_.empty() && part->inlines_.empty(),
+                    "nodes::Scene::absorb(): the part declares more than nodes, routes and DEF names");
+    roots_.insert(roots_.end(), part->roots_.begin(), part->roots_.end());
+    part->roots_.clear();
+    routes_.insert(routes_.end(), std::make_move_iterator(part->routes_.begin()),
+                   std::make_move_iterator(part->routes_.end()));
+    part->routes_.clear();
+    for (auto& [name, node] : part->defs_) defs_[name] = node;
+    part->defs_.clear();
+    nodeCount_ += part->nodeCount_;
+    parts_.push_back(std::move(part));
 }
 
 Scene& Scene::addInlineScene(std::unique_ptr<Scene> scene) {

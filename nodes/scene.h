@@ -129,6 +129,15 @@ public:
     Scene& addInlineScene(std::unique_ptr<Scene> scene);
     const std::vector<std::unique_ptr<Scene>>& inlineScenes() const { return inlines_; }
 
+    /// Takes in what a scene read from a later part of the same file (the parser reads parts of a
+    /// big file on several threads, spec/limits.md) after everything this one holds: its roots,
+    /// routes and DEF names (the part's replace this one's, as a later DEF does) and its node count.
+    /// The part's nodes stay where they are, now owned by this scene. Expects: the part has no
+    /// PROTOs, imports, exports or Inline scenes.
+    void absorb(std::unique_ptr<Scene> part);
+    /// How many parts absorb() has taken in.
+    std::size_t absorbedParts() const { return parts_.size(); }
+
     /// The file this scene was read from ("" for a string).
     const std::string& url() const { return url_; }
     void setUrl(std::string url) { url_ = std::move(url); }
@@ -179,6 +188,7 @@ private:
     std::vector<Export> exports_;
     std::unordered_map<std::string, Node*> defs_;
     std::vector<std::unique_ptr<Scene>> inlines_;
+    std::vector<std::unique_ptr<Scene>> parts_;  ///< Absorbed parts: they hold their nodes' memory.
     std::string url_;
 };
 

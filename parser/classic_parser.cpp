@@ -1,6 +1,12 @@
 #include "parser/classic_parser.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <memory>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 #include "parser/value_parser.h"
 
@@ -20,21 +26,52 @@ bool is(std::string_view word, const char (&keyword)[N]) {
     return word.size() == N - 1 && std::memcmp(word.data(), keyword, N - 1) == 0;
 }
 
+// The sink of a part of a file read on its own thread (parseClassic): the part is given up,
+// and read again serially, at its first diagnostic, at a statement only the file's own parse
+// can give meaning to (abandon()), or when the part before it turns out to end elsewhere
+// (cancel(), from another thread).
+class PartSink final : public core::DiagnosticSink {
+public:
+    void report(core::Diagnostic) override { failed_ = true; }
+    bool shouldStop() const override { return failed_ || cancelled_.load(std::memory_order_relaxed); }
+    void abandon() { failed_ = true; }
+    void cancel() { cancelled_.store(true, std::memory_order_relaxed); }
+    bool failed() const { return shouldStop(); }
+
+private:
+    bool failed_ = false;
+    std::atomic<bool> cancelled_{false};
+};
+
 class ClassicParser {
 public:
-    ClassicParser(Lexer& lexer, SceneBuilder& builder)
-        : lexer_{lexer}, builder_{builder}, sink_{builder.sink()}, values_{lexer, builder.sink(), ValueSyntax::Classic} {
-        values_.setParallel(builder.options().parallelPieceBytes, builder.options().threadsForValues());
+    /// `part`: the sink of a part read on its own thread (the builder's sink), else nullptr.
+    ClassicParser(Lexer& lexer, SceneBuilder& builder, PartSink* part = nullptr)
+        : lexer_{lexer},
+          builder_{builder},
+          sink_{builder.sink()},
+          values_{lexer, builder.sink(), ValueSyntax::Classic},
+          part_{part} {
+        values_.setParallel(builder.options().parallelPieceBytes, builder.options().parseThreadCount());
     }
 
-    void parseScene() {
+    /// Reads top-level statements to the end of the text, or while they start before `limit`:
+    /// then true when the next one starts exactly at `limit` (a top-level statement boundary).
+    /// Reading on later is the same as never having stopped.
+    bool parseScene(const char* limit = nullptr) {
         while (!builder_.shouldStop() && !lexer_.atEnd()) {
+            if (limit != nullptr && lexer_.position() >= limit) return lexer_.position() == limit;
             const core::SourceLoc loc = tokenLoc();
             const std::string_view word = lexer_.identifier();
             if (word.empty()) {
                 sink_.error(loc, "expected a node or a statement, found " + lexer_.describeToken());
                 lexer_.skipToken();
                 continue;
+            }
+            if (part_ != nullptr && (is(word, "PROFILE") || is(word, "COMPONENT") || is(word, "META") ||
+                                     is(word, "UNIT") || is(word, "IMPORT") || is(word, "EXPORT"))) {
+                part_->abandon();  // the header and the IMPORT/EXPORT tables belong to the file's own parse
+                return false;
             }
             if (is(word, "PROFILE")) profile();
             else if (is(word, "COMPONENT")) component();
@@ -44,11 +81,16 @@ public:
             else if (is(word, "EXPORT")) exportStatement(loc);
             else statementAfter(word, loc, "a node or a statement");
         }
+        return false;
     }
 
 private:
     // Statements allowed in the file, in PROTO bodies and in node bodies (§6.2 of 19776-2).
     bool protoOrRoute(std::string_view word, core::SourceLoc loc) {
+        if (part_ != nullptr && (is(word, "PROTO") || is(word, "EXTERNPROTO"))) {
+            part_->abandon();  // its scope and (for EXTERNPROTO) the files it reads belong to the file's parse
+            return true;
+        }
         if (is(word, "PROTO")) proto(loc);
         else if (is(word, "EXTERNPROTO")) externProto(loc);
         else if (is(word, "ROUTE")) route(loc);
@@ -495,11 +537,100 @@ private:
     SceneBuilder& builder_;
     core::DiagnosticSink& sink_;
     ValueParser values_;
+    PartSink* part_;
     bool eofReported_ = false;
+};
+
+// Where a part may start in [from, to): the first line that begins with an identifier right
+// after a line holding only a '}' (a top-level node closed at the left margin, as writers lay out
+// files), or nullptr. Only a guess: the part before it has to end exactly there.
+const char* partStart(const char* from, const char* to) {
+    const std::string_view text{from, static_cast<std::size_t>(to - from)};
+    for (std::size_t at = text.find("\n}"); at != std::string_view::npos; at = text.find("\n}", at + 1)) {
+        std::size_t p = at + 2;
+        while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\r')) ++p;
+        if (p + 1 < text.size() && text[p] == '\n' && character::is(text[p + 1], character::kIdFirst))
+            return from + p + 1;
+    }
+    return nullptr;
+}
+
+// A part of the file after the first, read on its own thread into its own scene.
+struct Part {
+    Part(LoadContext& file, const SceneBuilder& fileBuilder, const char* start)
+        : begin{start},
+          context{file.sources, sink, file.options, {}, {}, {}, {}, 0, false, {}},
+          builder{fileBuilder, context, *scene} {}
+
+    const char* begin;
+    const char* end = nullptr;  ///< Where the next part begins; nullptr for the last.
+    std::unique_ptr<nodes::Scene> scene = std::make_unique<nodes::Scene>();
+    PartSink sink;
+    LoadContext context;
+    SceneBuilder builder;
+    bool endsAtNext = false;  ///< It stopped at a top-level statement boundary exactly at `end`.
 };
 
 }  // namespace
 
-void parseClassic(Lexer& lexer, SceneBuilder& builder) { ClassicParser{lexer, builder}.parseScene(); }
+void parseClassic(LoadContext& context, Lexer& lexer, SceneBuilder& builder) {
+    ClassicParser file{lexer, builder};
+    const LoadOptions& options = context.options;
+    const char* const first = lexer.position();
+    const auto bytes = static_cast<std::size_t>(lexer.end() - first);
+    const std::size_t wanted =
+        options.parallelPartBytes > 0 ? std::min(options.parseThreadCount(), bytes / options.parallelPartBytes) : 1;
+    std::vector<std::unique_ptr<Part>> parts;
+    for (std::size_t k = 1; k < wanted && builder.acceptsPart(); ++k) {
+        const char* start = partStart(first + bytes * k / wanted, first + bytes * (k + 1) / wanted);
+        if (start != nullptr) parts.push_back(std::make_unique<Part>(context, builder, start));
+    }
+    if (parts.empty()) {
+        file.parseScene();
+        return;
+    }
+    for (std::size_t k = 0; k + 1 < parts.size(); ++k) parts[k]->end = parts[k + 1]->begin;
+    const auto cancelFrom = [&](std::size_t k) {
+        for (; k < parts.size(); ++k) parts[k]->sink.cancel();
+    };
+    const auto readPart = [&](std::size_t k) {
+        Part& part = *parts[k];
+        Lexer partLexer{std::string_view{part.begin, static_cast<std::size_t>(lexer.end() - part.begin)},
+                        lexer.file(), lexer.locAt(part.begin).offset};
+        ClassicParser parser{partLexer, part.builder, &part.sink};
+        part.endsAtNext = parser.parseScene(part.end);
+        if (part.endsAtNext) return;
+        // It ran past the next part's start: it reads to the end, the later parts are not needed.
+        cancelFrom(k + 1);
+        parser.parseScene();
+    };
+    std::vector<std::thread> threads;
+    threads.reserve(parts.size());
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        try {
+            threads.emplace_back(readPart, k);
+        } catch (const std::system_error&) {
+            cancelFrom(k);  // no thread for it: the file's parse reads from there itself
+            break;
+        }
+    }
+    const bool endsAtPart = file.parseScene(parts.front()->begin);
+    if (!endsAtPart) cancelFrom(0);
+    for (std::thread& thread : threads) thread.join();
+    if (!endsAtPart) {
+        file.parseScene();
+        return;
+    }
+    // Take the parts in order while each is independent of what precedes it; read the rest here.
+    for (const std::unique_ptr<Part>& part : parts) {
+        if (part->sink.failed() || !builder.acceptsPart()) {
+            lexer.setPosition(part->begin);
+            file.parseScene();
+            return;
+        }
+        builder.absorbPart(std::move(part->scene), part->context);
+        if (!part->endsAtNext) return;
+    }
+}
 
 }  // namespace bumpview::parser

@@ -14,7 +14,7 @@
 
 namespace bumpview::parser {
 
-std::size_t LoadOptions::threadsForValues() const { return valueThreads > 0 ? valueThreads : core::hardwareThreads(); }
+std::size_t LoadOptions::parseThreadCount() const { return parseThreads > 0 ? parseThreads : core::hardwareThreads(); }
 
 namespace {
 
@@ -230,7 +230,7 @@ void parseSourceInto(LoadContext& context, std::uint32_t fileId, nodes::Scene& s
             Lexer lexer{text, fileId};
             lexer.setPosition(text.data() + detected.bodyStart);
             lexer.setMapping(mapping);
-            parseClassic(lexer, builder);
+            parseClassic(context, lexer, builder);
             break;
         }
         case Format::X3dXml:

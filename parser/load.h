@@ -24,9 +24,16 @@ struct LoadOptions {
     /// this many bytes on several threads (spec/limits.md, "Big numeric values"): values under 2
     /// pieces stay serial.
     std::size_t parallelPieceBytes = std::size_t{512} << 10;
-    std::uint32_t valueThreads = 0;  ///< Threads for those pieces: 0 = the hardware's (at most 8), 1 = serial.
-    /// valueThreads with 0 resolved to the hardware's count.
-    std::size_t threadsForValues() const;
+    /// A classic file whose statements take at least twice this many bytes is cut into up to
+    /// parseThreadCount() parts of at least this size at likely top-level statement boundaries, and
+    /// the parts after the first are read on their own threads (spec/limits.md, "Top-level
+    /// statements in parallel"); a part that is not independent of what precedes it is read again
+    /// serially, so the scene and the diagnostics are always the serial ones.
+    std::size_t parallelPartBytes = std::size_t{4} << 20;
+    /// Threads for those pieces and parts: 0 = the hardware's (at most 8), 1 = serial.
+    std::uint32_t parseThreads = 0;
+    /// parseThreads with 0 resolved to the hardware's count.
+    std::size_t parseThreadCount() const;
 };
 
 /// Loads a world from a file: VRML 2.0, X3D classic or X3D XML, each possibly

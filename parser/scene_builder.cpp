@@ -51,6 +51,25 @@ SceneBuilder::SceneBuilder(LoadContext& context, nodes::Scene& scene, std::uint3
     scopes_.emplace_back();
 }
 
+SceneBuilder::SceneBuilder(const SceneBuilder& file, LoadContext& partContext, nodes::Scene& partScene)
+    : SceneBuilder{partContext, partScene, file.fileId_, nullptr, file.baseDepth_, file.inlineChain_} {}
+
+bool SceneBuilder::acceptsPart() const {
+    return !shouldStop() && library_ == nullptr && frames_.size() == 1 && scopes_.size() == 1 &&
+           scopes_.front().protos.empty();
+}
+
+void SceneBuilder::absorbPart(std::unique_ptr<nodes::Scene> part, LoadContext& partContext) {
+    BUMPVIEW_ASSERT(acceptsPart(), "parser::SceneBuilder::absorbPart(): the file's parse cannot take a part");
+    for (const auto& [name, node] : part->defs()) scopes_.front().defs[name] = node;
+    for (PendingInline& pending : partContext.pendingInlines) {
+        pending.owner = &scene_;
+        context_.pendingInlines.push_back(std::move(pending));
+    }
+    partContext.pendingInlines.clear();
+    scene_.absorb(std::move(part));
+}
+
 const ProtoDeclaration* SceneBuilder::findProto(std::string_view name) const {
     for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope) {
         if (scope->protos.empty()) continue;

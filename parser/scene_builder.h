@@ -26,6 +26,18 @@ public:
                  std::vector<std::unique_ptr<nodes::ProtoDeclaration>>* library, std::uint32_t baseDepth,
                  std::vector<std::string> inlineChain);
 
+    /// A builder for a later part of `file`'s text read on its own thread (parseClassic): the same
+    /// file, nesting depth and Inline chain, with its own context (which shares `file`'s sources
+    /// and options) and scene.
+    SceneBuilder(const SceneBuilder& file, LoadContext& partContext, nodes::Scene& partScene);
+    /// Whether a part read on its own (by a part builder, without diagnostics) can stand for the
+    /// rest of the file after what this builder has read: nothing stopped it, and no PROTO or
+    /// EXTERNPROTO was declared at the top (the part would not have known the type).
+    bool acceptsPart() const;
+    /// Takes in a part's scene and the Inlines it found (from `partContext`), after everything read
+    /// so far; its DEF names are in scope for what this builder reads next.
+    void absorbPart(std::unique_ptr<nodes::Scene> part, LoadContext& partContext);
+
     nodes::SceneHeader& header() { return library_ != nullptr ? libraryHeader_ : scene_.header(); }
     core::DiagnosticSink& sink() { return context_.sink; }
     const LoadOptions& options() const { return context_.options; }

@@ -130,7 +130,7 @@ private:
         lexer.setCommentsAllowed(false);
         lexer.setEndDescription("end of attribute");
         ValueParser parser{lexer, sink_, ValueSyntax::Xml};
-        parser.setParallel(builder_.options().parallelPieceBytes, builder_.options().threadsForValues());
+        parser.setParallel(builder_.options().parallelPieceBytes, builder_.options().parseThreadCount());
         return parser.parse(type, fieldName, out);
     }
 

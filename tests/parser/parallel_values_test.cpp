@@ -285,10 +285,10 @@ TEST(ParallelValues, WorldsLoadTheSameOnSeveralThreads) {
                                   field(points, maker, replacements) + " }\n  coordIndex " + field(indices, maker) +
                                   "\n  bogus 1\n} }\n";
         LoadOptions serialOptions;
-        serialOptions.valueThreads = 1;
+        serialOptions.parseThreads = 1;
         LoadOptions parallelOptions;
         parallelOptions.parallelPieceBytes = kPieceBytes;
-        parallelOptions.valueThreads = 3;
+        parallelOptions.parseThreads = 3;
         const auto serial = loadText(world, serialOptions);
         const auto parallel = loadText(world, parallelOptions);
         EXPECT_EQ(parallel->text(), serial->text());
