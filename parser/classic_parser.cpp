@@ -581,8 +581,12 @@ void parseClassic(LoadContext& context, Lexer& lexer, SceneBuilder& builder) {
     const std::size_t wanted =
         options.parallelPartBytes > 0 ? std::min(options.parseThreadCount(), bytes / options.parallelPartBytes) : 1;
     std::vector<std::unique_ptr<Part>> parts;
+    // A part starts close after its cut or not at all: a file whose statements are that long
+    // (one big mesh) would gain nothing, and scanning on would fault in its text ahead of the parse.
+    constexpr std::size_t kPartSearchBytes = std::size_t{256} << 10;
     for (std::size_t k = 1; k < wanted && builder.acceptsPart(); ++k) {
-        const char* start = partStart(first + bytes * k / wanted, first + bytes * (k + 1) / wanted);
+        const std::size_t cut = bytes * k / wanted;
+        const char* start = partStart(first + cut, first + std::min(bytes * (k + 1) / wanted, cut + kPartSearchBytes));
         if (start != nullptr) parts.push_back(std::make_unique<Part>(context, builder, start));
     }
     if (parts.empty()) {

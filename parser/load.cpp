@@ -115,7 +115,7 @@ void loadInline(LoadContext& context, const PendingInline& pending) {
                                                  quote(url) + " not loaded");
             return;
         }
-        const std::shared_ptr<MappedFile> mapping = MappedFile::open(path);
+        const std::shared_ptr<MappedFile> mapping = MappedFile::open(path, context.options.parseThreadCount());
         if (mapping == nullptr) {
             context.sink.warning(node.loc(), "cannot open inline " + quote(url) + " (" + path + ")");
             continue;
@@ -264,7 +264,7 @@ const std::vector<const nodes::ProtoDeclaration*>* loadLibrary(
                                       " not loaded");
         return nullptr;
     }
-    const std::shared_ptr<MappedFile> mapping = MappedFile::open(path);
+    const std::shared_ptr<MappedFile> mapping = MappedFile::open(path, context.options.parseThreadCount());
     if (mapping == nullptr) {
         context.sink.warning(loc, "cannot open EXTERNPROTO file " + quote(path));
         return nullptr;
@@ -288,7 +288,7 @@ const std::vector<const nodes::ProtoDeclaration*>* loadLibrary(
 
 std::unique_ptr<nodes::Scene> loadFile(const std::string& path, core::SourceManager& sources,
                                        core::DiagnosticSink& sink, const LoadOptions& options) {
-    const std::shared_ptr<MappedFile> mapping = MappedFile::open(path);
+    const std::shared_ptr<MappedFile> mapping = MappedFile::open(path, options.parseThreadCount());
     if (mapping == nullptr) {
         const std::uint32_t id = sources.add(path, "");
         sink.error({id, 0}, "cannot open file " + quote(path));

@@ -1,6 +1,7 @@
 #include "parser/mapped_file.h"
 
 #include <cerrno>
+#include <thread>
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -13,12 +14,12 @@ namespace bumpview::parser {
 
 namespace {
 
-// Reads up to `size` bytes; a file that shrank since fstat gives its shorter text. False on a
-// read error.
-bool readAll(int fd, char* data, std::size_t size, std::size_t& done) {
+// Reads up to `size` bytes from `offset`; a file that shrank since fstat gives its shorter text.
+// False on a read error.
+bool readAll(int fd, char* data, std::size_t size, std::size_t offset, std::size_t& done) {
     done = 0;
     while (done < size) {
-        const ssize_t n = ::read(fd, data + done, size - done);
+        const ssize_t n = ::pread(fd, data + done, size - done, static_cast<off_t>(offset + done));
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) return false;
         if (n == 0) break;
@@ -27,9 +28,26 @@ bool readAll(int fd, char* data, std::size_t size, std::size_t& done) {
     return true;
 }
 
+// readAll of the whole file, with `threads` ≥ 2 the second half of a big one on another thread:
+// much of a read's time is the kernel clearing the fresh pages it copies into, which two cores
+// share (bench/RESULTS.md, "Top-level parts").
+bool readFile(int fd, char* data, std::size_t size, std::size_t threads, std::size_t& done) {
+    constexpr std::size_t kHalfReadBytes = std::size_t{8} << 20;
+    if (size < 2 * kHalfReadBytes || threads < 2) return readAll(fd, data, size, 0, done);
+    const std::size_t half = size / 2 / core::kHugePageBytes * core::kHugePageBytes;
+    std::size_t secondDone = 0;
+    bool secondOk = false;
+    std::thread second{[&] { secondOk = readAll(fd, data + half, size - half, half, secondDone); }};
+    const bool firstOk = readAll(fd, data, half, 0, done);
+    second.join();
+    if (!firstOk || !secondOk) return false;
+    if (done == half) done += secondDone;  // else the file shrank below `half`: its shorter text
+    return true;
+}
+
 }  // namespace
 
-std::shared_ptr<MappedFile> MappedFile::open(const std::string& path) {
+std::shared_ptr<MappedFile> MappedFile::open(const std::string& path, std::size_t threads) {
     // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) return nullptr;
@@ -48,7 +66,7 @@ std::shared_ptr<MappedFile> MappedFile::open(const std::string& path) {
         const std::size_t bytes = core::hugePageRoundUp(size);
         Buffer owned{static_cast<char*>(core::allocateHugePageBlock(bytes)), core::HugePageBlockDeleter{bytes}};
         std::size_t done = 0;
-        const bool ok = readAll(fd, owned.get(), size, done);
+        const bool ok = readFile(fd, owned.get(), size, threads, done);
         ::close(fd);
         if (!ok) return nullptr;
         const char* data = owned.get();

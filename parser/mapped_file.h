@@ -20,8 +20,9 @@ public:
     static constexpr std::size_t kMaxReadBytes = std::size_t{64} << 20;
 
     /// Opens `path`; nullptr when it is not a regular file (directories and FIFOs are refused)
-    /// or cannot be opened, read or mapped. An empty file gives an empty text.
-    static std::shared_ptr<MappedFile> open(const std::string& path);
+    /// or cannot be opened, read or mapped. An empty file gives an empty text. With `threads` ≥ 2,
+    /// a file of 16 MiB or more that is read has its second half read on another thread.
+    static std::shared_ptr<MappedFile> open(const std::string& path, std::size_t threads = 1);
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;
     ~MappedFile();

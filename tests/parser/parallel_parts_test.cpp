@@ -96,6 +96,18 @@ TEST(ParallelParts, SmallFilesAndOneThreadStaySerial) {
     EXPECT_EQ(loadText(kHeader + transform(0), partOptions())->scene->absorbedParts(), 0u);
 }
 
+TEST(ParallelParts, ACutFarFromAStatementBoundaryGivesNoPart) {
+    // One 4 MB statement, then a few small ones: every cut falls inside the big one, more than
+    // 256 KiB before the next boundary, so nothing is scanned ahead and nothing is split.
+    std::string text = kHeader + "Shape { geometry PointSet { coord Coordinate { point [\n";
+    while (text.size() < (std::size_t{4} << 20)) text += "  0.25 0.5 0.75, 1 2 3, 4 5 6, 7 8 9,\n";
+    text += "] } } }\n" + transforms(0, 5);
+    const Both both = loadBoth(text);
+    expectSame(both);
+    EXPECT_EQ(both.serial->text(), "");
+    EXPECT_EQ(both.parts->scene->absorbedParts(), 0u);
+}
+
 TEST(ParallelParts, AUseOfAnEarlierDefReadsThePartAgain) {
     // The last transform USEs a DEF of the first; every part from the one holding the USE on is
     // read by the file's own parse.

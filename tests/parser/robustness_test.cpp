@@ -139,6 +139,23 @@ TEST(Robustness, FileTruncatedAfterLoadingKeepsItsText) {
     std::filesystem::remove(path);
 }
 
+// A big file read in two halves on two threads is the same text, byte for byte.
+TEST(Robustness, BigFileReadInHalvesIsTheWholeText) {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("bumpview-halves-" + std::to_string(::getpid()) + ".bin");
+    std::string bytes(std::size_t{17} << 20, '\0');
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i % 251);  // no period of 2^k bytes
+    std::ofstream{path, std::ios::binary} << bytes;
+    ASSERT_LE(bytes.size(), MappedFile::kMaxReadBytes);
+    for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
+        const auto file = MappedFile::open(path.string(), threads);
+        ASSERT_NE(file, nullptr);
+        EXPECT_FALSE(file->mapped());
+        EXPECT_TRUE(file->text() == bytes) << threads << " threads";
+    }
+    std::filesystem::remove(path);
+}
+
 TEST(Robustness, SelfIncludingInlineStopsWithAWarning) {
     const std::string path = BUMPVIEW_SOURCE_DIR "/tests/data/self_inline.wrl";
     const auto loaded = loadPath(path);
