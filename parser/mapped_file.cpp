@@ -1,6 +1,7 @@
 #include "parser/mapped_file.h"
 
 #include <cerrno>
+#include <system_error>
 #include <thread>
 
 #include <fcntl.h>
@@ -30,14 +31,19 @@ bool readAll(int fd, char* data, std::size_t size, std::size_t offset, std::size
 
 // readAll of the whole file, with `threads` ≥ 2 the second half of a big one on another thread:
 // much of a read's time is the kernel clearing the fresh pages it copies into, which two cores
-// share (bench/RESULTS.md, "Top-level parts").
+// share (bench/RESULTS.md, "Top-level parts on two threads").
 bool readFile(int fd, char* data, std::size_t size, std::size_t threads, std::size_t& done) {
     constexpr std::size_t kHalfReadBytes = std::size_t{8} << 20;
     if (size < 2 * kHalfReadBytes || threads < 2) return readAll(fd, data, size, 0, done);
     const std::size_t half = size / 2 / core::kHugePageBytes * core::kHugePageBytes;
     std::size_t secondDone = 0;
     bool secondOk = false;
-    std::thread second{[&] { secondOk = readAll(fd, data + half, size - half, half, secondDone); }};
+    std::thread second;
+    try {
+        second = std::thread{[&] { secondOk = readAll(fd, data + half, size - half, half, secondDone); }};
+    } catch (const std::system_error&) {
+        return readAll(fd, data, size, 0, done);  // no thread to be had: one read
+    }
     const bool firstOk = readAll(fd, data, half, 0, done);
     second.join();
     if (!firstOk || !secondOk) return false;
