@@ -583,7 +583,7 @@ void parseClassic(LoadContext& context, Lexer& lexer, SceneBuilder& builder) {
     std::vector<std::unique_ptr<Part>> parts;
     // A part starts close after its cut or not at all: a file whose statements are that long
     // (one big mesh) would gain nothing, and scanning on would fault in its text ahead of the parse.
-    constexpr std::size_t kPartSearchBytes = std::size_t{256} << 10;
+    constexpr std::size_t kPartSearchBytes = std::size_t{16} << 10;
     for (std::size_t k = 1; k < wanted && builder.acceptsPart(); ++k) {
         const std::size_t cut = bytes * k / wanted;
         const char* start = partStart(first + cut, first + std::min(bytes * (k + 1) / wanted, cut + kPartSearchBytes));

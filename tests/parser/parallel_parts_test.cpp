@@ -98,7 +98,7 @@ TEST(ParallelParts, SmallFilesAndOneThreadStaySerial) {
 
 TEST(ParallelParts, ACutFarFromAStatementBoundaryGivesNoPart) {
     // One 4 MB statement, then a few small ones: every cut falls inside the big one, more than
-    // 256 KiB before the next boundary, so nothing is scanned ahead and nothing is split.
+    // 16 KiB before the next boundary, so nothing is scanned ahead and nothing is split.
     std::string text = kHeader + "Shape { geometry PointSet { coord Coordinate { point [\n";
     while (text.size() < (std::size_t{4} << 20)) text += "  0.25 0.5 0.75, 1 2 3, 4 5 6, 7 8 9,\n";
     text += "] } } }\n" + transforms(0, 5);
