@@ -141,6 +141,11 @@ struct Renderer::Impl {
     /// The horizon map of the shape's height field (the separate height map, else the normal
     /// map's alpha), made the first time; not ok() when that texture could not be loaded.
     const GpuTexture* horizonMap(const scene::ShapeInstance& shape);
+    /// Gives `item` its shape's horizon map (once) and sets key.horizonMarch where the march can
+    /// read it: the map's level 0 is the height map's and the shape has at most one light.
+    void useHorizonMap(DrawItem& item, ShaderKey& key);
+    /// The number of lights computeEyeLights gives `shape`.
+    int eyeLightCount(const scene::ShapeInstance& shape) const;
     void chooseAutoTechniques(const Camera& camera);
 
     std::vector<StageSource> stageSources(ProgramKind kind, const Technique* forTechnique) const {
@@ -311,7 +316,7 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
                 item.heightMap = heightMap->texture.id();
             }
             item.technique = technique.get();
-            if (technique->usesHorizonMap()) item.horizon = horizonMap(shape);
+            if (technique->usesHorizonMap()) useHorizonMap(item, key);
             item.fixedFunction = !technique->key(shape, key);
             item.autoSelect = options.autoMaxError.has_value() && !item.fixedFunction;
         }
@@ -339,6 +344,17 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
     item.key = key;
     if (!item.fixedFunction) item.program = program(key, item.technique);
     return item;
+}
+
+void Renderer::Impl::useHorizonMap(DrawItem& item, ShaderKey& key) {
+    if (item.horizon == nullptr) item.horizon = horizonMap(*item.shape);
+    key.horizonMarch = item.horizon->ok() && item.horizon->baseLevel == 0 && eyeLightCount(*item.shape) <= 1;
+}
+
+int Renderer::Impl::eyeLightCount(const scene::ShapeInstance& shape) const {
+    int count = world->navigation.headlight ? 1 : 0;
+    for (std::uint32_t index : shape.lights) count += index < world->lights.size() ? 1 : 0;
+    return std::min(count, kMaxLightsPerShape);
 }
 
 const GpuTexture* Renderer::Impl::horizonMap(const scene::ShapeInstance& shape) {
@@ -378,9 +394,10 @@ void Renderer::Impl::chooseAutoTechniques(const Camera& camera) {
         ShaderKey key = item.key;
         key.bump = chosen->method();
         key.techniqueBits = 0;
+        key.horizonMarch = false;
         chosen->key(shape, key);
         item.technique = chosen;
-        if (chosen->usesHorizonMap() && item.horizon == nullptr) item.horizon = horizonMap(shape);
+        if (chosen->usesHorizonMap()) useHorizonMap(item, key);
         item.key = key;
         item.program = program(key, chosen);
     }

@@ -42,7 +42,7 @@ std::uint64_t ShaderKey::bits() const {
            std::uint64_t(diffuseTexture) << 13 | std::uint64_t(normalMap) << 14 |
            std::uint64_t(heightMap) << 15 | std::uint64_t(tangents) << 16 | std::uint64_t(countTaps) << 17 |
            std::uint64_t(outputShiftedUV) << 18 | std::uint64_t(eyePosition) << 19 | std::uint64_t(diffuseSet & 3u) << 20 |
-           std::uint64_t(bumpSet & 3u) << 24 | std::uint64_t(techniqueBits) << 32 |
+           std::uint64_t(bumpSet & 3u) << 24 | std::uint64_t(horizonMarch) << 26 | std::uint64_t(techniqueBits) << 32 |
            std::uint64_t(multiTextureStages) << 40;
 }
 
@@ -70,6 +70,7 @@ std::string definePrelude(const ShaderKey& key) {
     if (key.heightMap) define("HAS_HEIGHT_MAP");
     if (key.tangents) define("HAS_TANGENTS");
     if (key.eyePosition) define("HAS_EYE_POSITION");
+    if (key.horizonMarch) define("HORIZON_MARCH");
     if (key.countTaps) define("BUMP_COUNT_TAPS");
     if (key.outputShiftedUV) define("BUMP_OUTPUT_UV");
     define("TECHNIQUE_BITS", key.techniqueBits);
@@ -88,6 +89,7 @@ std::string describe(const ShaderKey& key) {
     if (key.heightMap) out += "+heightmap";
     if (key.tangents) out += "+tangents";
     if (!key.eyePosition) out += "-eyeposition";
+    if (key.horizonMarch) out += "+horizonmarch";
     if (key.techniqueBits != 0) out += "+bits" + std::to_string(key.techniqueBits);
     if (key.multiTextureStages != 0) out += "+multitexture(" + std::to_string(key.multiTextureStages) + ")";
     if (key.countTaps) out += "+taps";

@@ -59,6 +59,11 @@ struct ShaderKey {
     /// specular highlights, the parallax family's view vector). Off only where none of them
     /// applies (spec/rendering.md "Eye position"): one varying less per vertex and triangle.
     bool eyePosition = true;
+    /// HORIZON_MARCH: the view march reads its heights from the horizon map, whose texels also hold
+    /// the normal and the horizon towards the shape's light (a technique that usesHorizonMap(),
+    /// for a shape with at most one light, when the map's level 0 is the height map's;
+    /// TextureCache::horizon).
+    bool horizonMarch = false;
     std::uint8_t diffuseSet = 0;         ///< Texture-coordinate set of the colour texture (0..3).
     std::uint8_t bumpSet = 0;            ///< Texture-coordinate set of the normal/height maps (0..3).
     /// Free for the technique: its own variants (e.g. a sample-count choice). Techniques

@@ -5,14 +5,15 @@
 // c/|L.xy| (c = max(L.z, 0.1), height per uv unit, heights scaled by s), a point at distance
 // d along it is blocked when A(uv* + d·L.xy/|L.xy|) > A* + d·c/(s·|L.xy|). Two ways
 // (TechniqueOptions::shadowMethod, spec/techniques.md "steep-shadow"):
-//  - horizon (default): the height field's horizon S_k, the steepest rise per level-0 texel
-//    to any texel ahead in direction k·45° (imaging/horizon.h), precomputed once per map and
-//    mip level into a four-layer RGB8 array, layer q holding the three directions around
-//    quadrant q (√S stored; TextureCache::horizon). Blocked when s·|t|·S(φ) > c, t = L.xy in
-//    level-0 texels, φ its angle; S(φ) interpolates the two neighbouring directions with the
-//    weights that are exact for a straight wall, S(φ) = (S_k·sin(k₁ − φ) + S_k₁·sin(φ − k)) /
-//    sin 45°, read half a texel behind the point. One fetch per lit light, at the view march's
-//    mip level.
+//  - horizon (default): the height field's horizon S(φ), the steepest rise per level-0 texel
+//    to any texel ahead in direction φ (imaging/horizon.h), precomputed once per map and mip
+//    level for the 16 directions j·22.5° and read half a texel behind the point, one layer of
+//    the RGBA8 array TextureCache::horizon each, next to the normal and the height. Blocked
+//    when s·|t|·S(φ_j) > c, t = L.xy in level-0 texels and j the direction nearest its angle.
+//    For a shape with at most one light the view march reads its heights from that light's
+//    layer (HORIZON_MARCH, when the map's level 0 is the height map's), so the light costs no
+//    fetch: its S is in the texel the march stops at. Otherwise each lit light is one fetch, at
+//    the view march's mip level.
 //  - march (McGuire & McGuire 2005, §4): m = round(mix(24, 8, L.z)) steps up from A*,
 //    Δh = (1 − A*)/m, Δuv = s·L.xy·Δh / c; blocked when some step i in 1..m−1 has
 //    A(uv* + i·Δuv) > A* + i·Δh (step m is at the polygon, which nothing rises above). It
@@ -36,6 +37,9 @@ float bumpHitHeight = 1.0;  // A at the uv the view march found
 
 vec2 bumpShiftedUV(BumpSurface s) {
     bumpBeginMarch(s.uv);
+#ifdef HORIZON_MARCH
+    bumpMarchLayer = bumpHorizonLayer((s.tangentFromEye * towardsLight(0, s.eyePosition)).xy * bumpMapTexels);
+#endif
     BumpHit hit = bumpMarchView(s, 10, 30);
     bumpHitHeight = hit.height;
     return hit.uv;
@@ -43,39 +47,42 @@ vec2 bumpShiftedUV(BumpSurface s) {
 vec3 bumpPerturbedNormal(BumpSurface s, vec2 uv) { return bumpLastSampleNormal(s, uv); }
 )glsl";
 
-constexpr std::string_view kHorizonShadow = R"glsl(
-uniform sampler2DArray bumpHorizonMap;
+constexpr std::string_view kHorizonLayer = R"glsl(
 uniform float bumpHorizonLevelOffset;  // the height map's level that the horizon's level 0 stands for
+
+// The horizon map's layer for a run (L.xy in texels) at angle φ: the direction j·22.5° nearest
+// φ, j in 0..15. Within a quadrant, the sector k in 0..4 counts the boundaries 11.25°, 33.75°,
+// 56.25° and 78.75° (by their tangents) that φ lies past; a zero run gives layer 0.
+float bumpHorizonLayer(vec2 run) {
+    vec2 a = abs(run);
+    float k = float(a.y > 0.19891237 * a.x) + float(a.y > 0.66817864 * a.x) + float(a.y > 1.49660576 * a.x) +
+              float(a.y > 5.02733949 * a.x);
+    float j = run.x >= 0.0 ? (run.y >= 0.0 ? k : 16.0 - k) : (run.y >= 0.0 ? 8.0 - k : 8.0 + k);
+    return j >= 16.0 ? 0.0 : j;
+}
+)glsl";
+
+constexpr std::string_view kHorizonShadow = R"glsl(
+// √S towards a run at `uv`, from its layer: one fetch.
+float bumpFetchHorizon(vec2 uv, vec2 run) {
+    ++bumpTaps;
+    return textureLod(bumpHorizonMap, vec3(uv, bumpHorizonLayer(run)), max(bumpMarchLevel - bumpHorizonLevelOffset, 0.0)).a;
+}
 
 float bumpShadow(BumpSurface s, vec2 uv, vec3 lightTangent) {
     float length2 = dot(lightTangent, lightTangent);
     if (!(length2 > 1e-12)) return 1.0;
     if (lightTangent.z <= 0.0) return 0.0;
     // Nothing is normalised: with L = lightTangent/|lightTangent| and t = L.xy in level-0 texels,
-    // the test s·|t|·S(φ) > max(L.z, 0.1) times |lightTangent| is the one below, whose left side
-    // is linear in the unnormalised run (the weights are).
+    // the test s·|t|·S > max(L.z, 0.1) times |lightTangent| is the one below.
     vec2 run = lightTangent.xy * bumpMapTexels;
-    float run2 = dot(run, run);
-    // The quadrant q of the run's angle φ, and r = the run turned by −q·90° (both ≥ 0):
-    // layer q holds directions 2q, 2q + 1, 2q + 2, i.e. r's angles 0°, 45°, 90°.
-    float q;
-    vec2 r;
-    if (run.y >= 0.0) {
-        if (run.x > 0.0) { q = 0.0; r = run; } else { q = 1.0; r = vec2(run.y, -run.x); }
-    } else {
-        if (run.x < 0.0) { q = 2.0; r = -run; } else { q = 3.0; r = vec2(-run.y, run.x); }
-    }
-    // S is read half a texel of the march level behind the point (away from the light): each
-    // texel's S is relative to its own centre's height, so on a ramp rising towards the light the
-    // bilinear S between the low and the high centre is too low, while the centre behind sees the ramp.
-    vec2 behind = uv - run * (0.5 * exp2(bumpMarchLevel) * inversesqrt(max(run2, 1e-20))) / bumpMapTexels;
-    ++bumpTaps;
-    vec3 e = textureLod(bumpHorizonMap, vec3(behind, q), max(bumpMarchLevel - bumpHorizonLevelOffset, 0.0)).rgb;
-    // |t|·S(φ) = |t|·(S_j·sin(φ_j+1 − φ) + S_j+1·sin(φ − φ_j)) / sin 45° for φ's neighbours j, j + 1:
-    // below 45° (r.x > r.y) |r|·sin(45° − φ) = (r.x − r.y)/√2 and |r|·sin φ = r.y, above it
-    // |r|·sin(90° − φ) = r.x and |r|·sin(φ − 45°) = (r.y − r.x)/√2. S = e² (the map stores √S).
-    vec3 w = vec3(max(r.x - r.y, 0.0), 1.41421356 * min(r.x, r.y), max(r.y - r.x, 0.0));
-    float rise = bumpHeightScale * dot(e * e, w);
+#ifdef HORIZON_MARCH
+    // The shape's only light: the view march read its layer, so the last texel holds e.
+    float e = bumpLastTexel.a;
+#else
+    float e = bumpFetchHorizon(uv, run);
+#endif
+    float rise = bumpHeightScale * e * e * sqrt(dot(run, run));  // S = e² (the map stores √S)
     return rise > max(lightTangent.z, BUMP_MIN_COSINE * sqrt(length2)) ? 0.0 : 1.0;
 }
 )glsl";
@@ -106,7 +113,9 @@ class SteepShadowTechnique final : public HeightTechnique {
 public:
     explicit SteepShadowTechnique(ShadowMethod shadow)
         : HeightTechnique(BumpMethod::SteepShadow,
-                          std::string(kViewHooks) + std::string(shadow == ShadowMethod::March ? kMarchShadow : kHorizonShadow)),
+                          shadow == ShadowMethod::March
+                              ? std::string(kViewHooks) + std::string(kMarchShadow)
+                              : std::string(kHorizonLayer) + std::string(kViewHooks) + std::string(kHorizonShadow)),
           shadow_{shadow} {}
 
     bool key(const scene::ShapeInstance&, ShaderKey& key) const override {

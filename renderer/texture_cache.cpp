@@ -1,10 +1,15 @@
 #include "internal/texture_cache.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <numbers>
+#include <span>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "core/diagnostics.h"
 #include "core/parallel.h"
@@ -275,6 +280,74 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
     return result;
 }
 
+namespace {
+
+/// One layer of a horizon map at one level: for direction φ = layer·22.5°, the horizon S(φ) of
+/// each texel — a lattice direction's own, else the straight-wall interpolation of its two
+/// neighbours, (S_k + S_k+1)·sin 22.5°/sin 45° — read bilinearly half a texel behind the texel
+/// (at p − ½·(cos φ, sin φ), wrapped or clamped as the lines are), as √S in [0, 1] → alpha, next to
+/// the level's `surface` texels (normal xy and height) in red, green and blue.
+void horizonLayer(std::span<const float> slopes, std::size_t width, std::size_t height, int layer,
+                  const imaging::HorizonOptions& options, std::span<const std::uint8_t> surface,
+                  std::vector<float>& scratch, std::uint8_t* out) {
+    const std::size_t count = width * height;
+    const float* field = &slopes[static_cast<std::size_t>(layer / 2) * count];
+    if (layer % 2 == 1) {
+        // sin 22.5° / sin 45°
+        constexpr float kMiddle = 0.541196100f;
+        const float* next = &slopes[static_cast<std::size_t>((layer / 2 + 1) % imaging::kHorizonDirections) * count];
+        scratch.resize(count);
+        for (std::size_t i = 0; i < count; ++i) scratch[i] = (field[i] + next[i]) * kMiddle;
+        field = scratch.data();
+    }
+    const double angle = layer * (std::numbers::pi / 8.0);
+    // Where each texel reads, in texels: floor and fraction of the half-texel offset.
+    const double offsetX = -0.5 * std::cos(angle);
+    const double offsetY = -0.5 * std::sin(angle);
+    const auto floorX = static_cast<std::ptrdiff_t>(std::floor(offsetX));
+    const auto floorY = static_cast<std::ptrdiff_t>(std::floor(offsetY));
+    const auto fx = static_cast<float>(offsetX - static_cast<double>(floorX));
+    const auto fy = static_cast<float>(offsetY - static_cast<double>(floorY));
+    auto index = [](std::ptrdiff_t i, std::size_t size, bool wrap) {
+        const auto n = static_cast<std::ptrdiff_t>(size);
+        if (wrap) return static_cast<std::size_t>(((i % n) + n) % n);
+        return static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(i, 0, n - 1));
+    };
+    for (std::size_t y = 0; y < height; ++y) {
+        const auto py = static_cast<std::ptrdiff_t>(y) + floorY;
+        const float* row0 = field + index(py, height, options.wrapY) * width;
+        const float* row1 = field + index(py + 1, height, options.wrapY) * width;
+        for (std::size_t x = 0; x < width; ++x) {
+            const auto px = static_cast<std::ptrdiff_t>(x) + floorX;
+            const std::size_t x0 = index(px, width, options.wrapX);
+            const std::size_t x1 = index(px + 1, width, options.wrapX);
+            const float top = row0[x0] + fx * (row0[x1] - row0[x0]);
+            const float bottom = row1[x0] + fx * (row1[x1] - row1[x0]);
+            const float value = std::clamp(top + fy * (bottom - top), 0.0f, 1.0f);
+            const std::size_t i = y * width + x;
+            std::uint8_t* texel = out + i * 4;
+            texel[0] = surface[i * 3];
+            texel[1] = surface[i * 3 + 1];
+            texel[2] = surface[i * 3 + 2];
+            texel[3] = static_cast<std::uint8_t>(std::sqrt(value) * 255.0f + 0.5f);
+        }
+    }
+}
+
+/// A normal-map texel's x and y after normalising (2·rgb − 1), as unsigned bytes: with z ≥ 0
+/// rebuilt as √(1 − x² − y²) they give the direction the shaders normalise, whatever normalScale.
+/// A texel that decodes to (almost) nothing — the shaders' 1e-4 on the squared length — stays
+/// (128, 128), the flat normal.
+std::array<std::uint8_t, 2> normalisedXY(const std::uint8_t* rgb) {
+    const glm::vec3 n = glm::vec3(rgb[0], rgb[1], rgb[2]) * (2.0f / 255.0f) - 1.0f;
+    const float length2 = glm::dot(n, n);
+    const glm::vec2 xy = length2 > 1e-4f ? glm::vec2(n) / std::sqrt(length2) : glm::vec2(0.0f);
+    auto byte = [](float v) { return static_cast<std::uint8_t>(std::clamp((v * 0.5f + 0.5f) * 255.0f + 0.5f, 0.0f, 255.0f)); };
+    return {byte(xy.x), byte(xy.y)};
+}
+
+}  // namespace
+
 const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& statistics, TextureRole role) {
     const GpuTexture& source = get(node, statistics, role);
     const HorizonKey key{&source, role == TextureRole::NormalMap};
@@ -285,8 +358,9 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
 
     // The channel the programs read as height: a height map's red (every layout has it there),
     // a normal map's alpha (a luminance-alpha texture keeps it in green, an RGB one reads 1).
+    const bool normalMap = role == TextureRole::NormalMap;
     std::size_t channel = 0;
-    if (role == TextureRole::NormalMap) channel = source.channels == 2 ? 1 : 3;
+    if (normalMap) channel = source.channels == 2 ? 1 : 3;
     const int levels = mipLevels(source.width, source.height);
     // Lines wrap where the source repeats; any other mode (clamp, border, mirrored) ends them at
     // the edge (spec/techniques.md "steep-shadow").
@@ -302,9 +376,10 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
     while (std::max(source.width >> first, source.height >> first) > kMaxHorizonSide) ++first;
     gl::Texture texture(GL_TEXTURE_2D_ARRAY);
     const GLuint id = texture.id();
-    glTextureStorage3D(id, levels - first, GL_RGB8, std::max(1, source.width >> first),
-                       std::max(1, source.height >> first), 4);
+    glTextureStorage3D(id, levels - first, GL_RGBA8, std::max(1, source.width >> first),
+                       std::max(1, source.height >> first), kHorizonLayers);
     std::vector<std::uint8_t> rgba;
+    std::vector<std::uint8_t> surface;  // per texel: normal x, y and height, as the layers hold them
     std::vector<float> heights;
     std::vector<float> slopes;  // level 0's size; smaller levels reuse it
     std::vector<std::uint8_t> layers;
@@ -317,33 +392,45 @@ const GpuTexture& TextureCache::horizon(const nodes::Node& node, Statistics& sta
         glGetTextureImage(source.texture.id(), level, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(rgba.size()),
                           rgba.data());
         heights.resize(count);
-        for (std::size_t i = 0; i < count; ++i) heights[i] = static_cast<float>(rgba[i * 4 + channel]) / 255.0f;
+        surface.resize(count * 3);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint8_t* texel = &rgba[i * 4];
+            heights[i] = static_cast<float>(texel[channel]) / 255.0f;
+            // An intensity(-alpha) normal map reads (L, L, L) in the shaders (TextureCache::get's swizzle).
+            const std::uint8_t rgb[3] = {texel[0], source.channels <= 2 ? texel[0] : texel[1],
+                                         source.channels <= 2 ? texel[0] : texel[2]};
+            const std::array<std::uint8_t, 2> xy = normalMap ? normalisedXY(rgb) : std::array<std::uint8_t, 2>{128, 128};
+            surface[i * 3] = xy[0];
+            surface[i * 3 + 1] = xy[1];
+            surface[i * 3 + 2] = texel[channel];
+        }
         options.spacingX = static_cast<double>(source.width) / width;
         options.spacingY = static_cast<double>(source.height) / height;
         slopes.resize(count * imaging::kHorizonDirections);
         imaging::horizonSlopes(heights, width, height, slopes, options);
-        // Layer q, channel c: direction 2q + c (mod 8), so the three directions around each
-        // quadrant of angles are one texel.
-        layers.resize(count * 12);
-        for (std::size_t q = 0; q < 4; ++q) {
-            for (std::size_t c = 0; c < 3; ++c) {
-                const float* plane = &slopes[((2 * q + c) % 8) * count];
-                std::uint8_t* out = &layers[q * count * 3 + c];
-                for (std::size_t i = 0; i < count; ++i)
-                    out[i * 3] = static_cast<std::uint8_t>(std::sqrt(std::clamp(plane[i], 0.0f, 1.0f)) * 255.0f + 0.5f);
-            }
-        }
+        layers.resize(count * 4 * kHorizonLayers);
+        core::parallelRanges(kHorizonLayers, std::min<std::size_t>(options.threads, kHorizonLayers),
+                             [&](std::size_t, std::size_t begin, std::size_t end) {
+                                 std::vector<float> scratch;
+                                 for (std::size_t layer = begin; layer < end; ++layer)
+                                     horizonLayer(std::span<const float>(slopes.data(), count * imaging::kHorizonDirections),
+                                                  static_cast<std::size_t>(width), static_cast<std::size_t>(height),
+                                                  static_cast<int>(layer), options, surface, scratch,
+                                                  &layers[layer * count * 4]);
+                             });
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTextureSubImage3D(id, level - first, 0, 0, 0, width, height, 4, GL_RGB, GL_UNSIGNED_BYTE, layers.data());
+        glTextureSubImage3D(id, level - first, 0, 0, 0, width, height, kHorizonLayers, GL_RGBA, GL_UNSIGNED_BYTE,
+                            layers.data());
         glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
         bytes += layers.size();
     }
     glTextureParameteri(id, GL_TEXTURE_WRAP_S, options.wrapX ? GL_REPEAT : GL_CLAMP_TO_EDGE);
     glTextureParameteri(id, GL_TEXTURE_WRAP_T, options.wrapY ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    // Every read is at a whole level (steep's ℓ), so the nearest level is the exact one.
     glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     result.texture = std::move(texture);
-    result.channels = 3;
+    result.channels = 4;
     result.width = std::max(1, source.width >> first);
     result.height = std::max(1, source.height >> first);
     result.baseLevel = first;

@@ -30,9 +30,12 @@ struct GpuTexture {
     bool ok() const { return texture.id() != 0; }
 };
 
-/// The largest side of a horizon map's level 0 (TextureCache::horizon): 2048² texels take 48 MiB
-/// on the GPU and 128 MiB of slopes while they are computed.
-inline constexpr int kMaxHorizonSide = 2048;
+/// The largest side of a horizon map's level 0 (TextureCache::horizon): 1024² texels take 64 MiB
+/// on the GPU (85 MiB with mips) and 32 MiB of slopes while they are computed.
+inline constexpr int kMaxHorizonSide = 1024;
+
+/// Layers of a horizon map: one per direction layer·22.5° (spec/techniques.md "steep-shadow").
+inline constexpr int kHorizonLayers = 16;
 
 /// What a texture is sampled for.
 enum class TextureRole : std::uint8_t {
@@ -59,14 +62,16 @@ public:
     const GpuTexture& get(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
     /// The horizon map of the heights the height-field programs read from `node`'s texture
     /// (get(node, role)): red for a height map (role Color), alpha for a normal map. A
-    /// GL_TEXTURE_2D_ARRAY of four RGB8 layers with the source's mip levels, each level computed
-    /// from that level's heights as the GPU holds them: layer q holds √S for directions 2q,
-    /// 2q + 1 and 2q + 2 (mod 8; imaging::horizonSlopes, S clamped to [0, 1]), so any angle's two
-    /// neighbouring directions are one fetch. Lines wrap along the axes the source repeats, and
-    /// end at the edges of the others. A source larger than kMaxHorizonSide on a side starts the
-    /// horizon at its first level that is not (the texture then has fewer, smaller levels; its
-    /// level 0 stands for the source's level baseLevel). Made once per key;
-    /// ok() false when the source texture is not.
+    /// GL_TEXTURE_2D_ARRAY of kHorizonLayers RGBA8 layers with the source's mip levels, each level
+    /// computed from that level's texels as the GPU holds them. Layer j, for direction φ = j·22.5°:
+    /// red and green the normal's x and y after normalising (a normal map; 128 for a height map),
+    /// blue the height, alpha √S(φ) read half a texel behind (imaging::horizonSlopes, S clamped
+    /// to [0, 1], odd layers interpolated from their two neighbours). So the view march can read
+    /// its heights from the light's layer and find the normal and that light's horizon in the
+    /// texel it stops at. Lines wrap along the axes the source repeats, and end at the edges of
+    /// the others. A source larger than kMaxHorizonSide on a side starts the horizon at its first
+    /// level that is not (the texture then has fewer, smaller levels; its level 0 stands for the
+    /// source's level baseLevel). Made once per key; ok() false when the source texture is not.
     const GpuTexture& horizon(const nodes::Node& node, Statistics& statistics, TextureRole role = TextureRole::Color);
     void clear() {
         horizons_.clear();

@@ -42,16 +42,18 @@ float bumpFetchHeight(vec2 uv) {
 #endif
 }
 
-// A normal-map texel decoded (2·rgb − 1, xy × normalScale) and taken to eye space.
-// A texel that decodes to (almost) nothing — (128,128,128) gives length 0.007 — is no
+// A tangent-space normal as a normal map stores it (2·rgb − 1), with xy × normalScale, taken
+// to eye space. One that is (almost) nothing — (128,128,128) gives length 0.007 — is no
 // direction: the geometric normal is used instead of normalising noise.
-vec3 bumpDecodedNormal(BumpSurface s, vec4 texel) {
-    vec3 tangentNormal = texel.rgb * 2.0 - 1.0;
+vec3 bumpEyeNormal(BumpSurface s, vec3 tangentNormal) {
     tangentNormal.xy *= bumpNormalScale;
     if (!(dot(tangentNormal, tangentNormal) > 1e-4)) return s.normal;
     vec3 n = s.eyeFromTangent * tangentNormal;
     return dot(n, n) > 1e-12 ? normalize(n) : s.normal;
 }
+
+// A normal-map texel decoded and taken to eye space (bumpEyeNormal).
+vec3 bumpDecodedNormal(BumpSurface s, vec4 texel) { return bumpEyeNormal(s, texel.rgb * 2.0 - 1.0); }
 
 // The level of detail of the layered marches (steep, steep-shadow, relief), fixed once per
 // pixel by bumpBeginMarch (spec/techniques.md "relief", "steep"): the pixel's footprint in
@@ -92,9 +94,20 @@ vec4 bumpFetchMarchNormalTexel(vec2 uv) {
     return textureLod(bumpNormalMap, uv, bumpMarchLevel);
 }
 
+// steep-shadow's horizon map (TextureCache::horizon): layer j for the direction j·22.5° holds
+// the normal's x and y, the height and the horizon √S. Under HORIZON_MARCH (a shape with one
+// light) the view march reads its heights from that light's layer (bumpMarchLayer), and its last
+// texel gives the normal and the light's horizon without a fetch of their own.
+uniform sampler2DArray bumpHorizonMap;
+float bumpMarchLayer = 0.0;
+
 // Height A(uv) in the march level, as bumpFetchHeight reads it otherwise (keeps the texel).
 float bumpFetchMarchHeight(vec2 uv) {
-#ifdef HAS_HEIGHT_MAP
+#if defined(HORIZON_MARCH)
+    ++bumpTaps;
+    bumpLastTexel = textureLod(bumpHorizonMap, vec3(uv, bumpMarchLayer), bumpMarchLevel);
+    return bumpLastTexel.b;
+#elif defined(HAS_HEIGHT_MAP)
     ++bumpTaps;
     return textureLod(bumpHeightMap, uv, bumpMarchLevel).r;
 #else
@@ -113,10 +126,14 @@ vec4 bumpFetchNormalTexel(vec2 uv) {
 vec3 bumpMappedNormal(BumpSurface s, vec2 uv) { return bumpDecodedNormal(s, bumpFetchNormalTexel(uv)); }
 
 // The normal at the steep family's result, which is always its last height sample: with the
-// height in the normal map's alpha that RGBA texel holds the normal.
+// height in the normal map's alpha that RGBA texel holds the normal; a horizon map's texel holds
+// its x and y after normalising, and z ≥ 0 follows from them.
 vec3 bumpLastSampleNormal(BumpSurface s, vec2 uv) {
 #ifdef HAS_HEIGHT_MAP
     return bumpMappedNormal(s, uv);
+#elif defined(HORIZON_MARCH)
+    vec2 xy = bumpLastTexel.rg * 2.0 - 1.0;
+    return bumpEyeNormal(s, vec3(xy, sqrt(max(1.0 - dot(xy, xy), 0.0))));
 #else
     return bumpDecodedNormal(s, bumpLastTexel);
 #endif

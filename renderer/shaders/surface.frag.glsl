@@ -43,6 +43,10 @@ uniform vec3 lightIntensities[MAX_LIGHTS];   // x I_ia, y I_i, z radius
 uniform vec3 lightAttenuation[MAX_LIGHTS];   // a0 a1 a2
 uniform vec2 lightSpotAngles[MAX_LIGHTS];    // beamWidth, cutOffAngle
 
+// From `position` (eye space) towards light i, not normalised: against a directional light's
+// direction, else to the light's location.
+vec3 towardsLight(int i, vec3 position) { return lightKind[i] == 0 ? -lightDirection[i] : lightLocation[i] - position; }
+
 struct BumpSurface {
     vec3 eyePosition;
     vec3 normal;           // geometric, eye space, normalised, facing the viewer
@@ -135,12 +139,10 @@ void main() {
     vec3 specularSum = vec3(0.0);  // kept apart: MultiTexture stages act on the rest only
     float firstShadow = -1.0;  // light 0's bumpShadow factor, for BUMP_OUTPUT_UV
     for (int i = 0; i < lightCount; ++i) {
-        vec3 l;
+        vec3 l = towardsLight(i, vEyePosition);
         float attenuation = 1.0;
-        if (lightKind[i] == 0) {
-            l = -lightDirection[i];
-        } else {
-            vec3 toLight = lightLocation[i] - vEyePosition;
+        if (lightKind[i] != 0) {
+            vec3 toLight = l;
             float d = length(toLight);
             if (d > lightIntensities[i].z) continue;  // beyond radius: no contribution
             l = d > 0.0 ? toLight / d : n;

@@ -146,7 +146,7 @@ TEST_P(HeightTechnique, FlatNormalMapLooksLikeNone) {
     int largest = 0;
     for (std::size_t i = 0; i < none.rgba8.size(); ++i)
         largest = std::max(largest, std::abs(int(none.rgba8[i]) - int(bumped.rgba8[i])));
-    EXPECT_LE(largest, 3);
+    EXPECT_LE(largest, 3) << "largest difference " << largest;
 }
 
 // Height step: u < 0.5 at the polygon (A = 1, red), u > 0.5 a pit of depth s (A = 0,
@@ -359,16 +359,17 @@ TEST(SteepShadow, HorizonShadowLengthFollowsTheLightsElevation) {
     EXPECT_LE(std::abs(lengths[0] - lengths[1]), 2) << "horizon " << lengths[0] << " px, march " << lengths[1] << " px";
 }
 
-// A map wider than kMaxHorizonSide (2048): its horizon starts at level 2 (1025 texels), so it takes
-// 12 bytes × (1025 + 512 + … + 1) = 24.6 KB, not the 98 KB of all 13 levels, and still casts the
-// wall's shadow as in ShadowFallsOnTheSideAwayFromTheLight.
+// A map wider than kMaxHorizonSide (1024): its horizon starts at level 3 (512 texels), so it takes
+// 16 layers × 4 bytes × (512 + 256 + … + 1) = 65 KB, not the 525 KB of all 13 levels, and still
+// casts the wall's shadow as in ShadowFallsOnTheSideAwayFromTheLight (the view march then reads
+// the normal map, and the shadow is a fetch of its own).
 TEST(SteepShadow, HorizonOfAWideMapStartsAtASmallerLevel) {
     if (!ensureGlContext()) return;
     const std::string text = wallWorld("DirectionalLight { direction -1 0 -1 }\n", 4100);
     const RenderResult plain = renderChecked(text, kWallSize, kWallSize, BumpMethod::Steep);
     const RenderResult shadowed = renderSteepShadow(text, kWallSize, renderer::ShadowMethod::Horizon);
     const std::uint64_t horizonBytes = shadowed.statistics.textureBytes - plain.statistics.textureBytes;
-    EXPECT_EQ(horizonBytes, 12u * (1025 + 512 + 256 + 128 + 64 + 32 + 16 + 8 + 4 + 2 + 1));
+    EXPECT_EQ(horizonBytes, 64u * (512 + 256 + 128 + 64 + 32 + 16 + 8 + 4 + 2 + 1));
     const Rgba a{&plain.rgba8, kWallSize};
     const Rgba b{&shadowed.rgba8, kWallSize};
     int left = 0, right = 0;
@@ -380,6 +381,39 @@ TEST(SteepShadow, HorizonOfAWideMapStartsAtASmallerLevel) {
     EXPECT_GE(left, 10);
     EXPECT_LE(left, 20);
     EXPECT_EQ(right, 0);
+}
+
+// With one light the view march reads the horizon map and takes the normal and the light's
+// horizon from the texel it stops at (HORIZON_MARCH); with more it reads the normal map and
+// fetches each light's horizon. A second light that adds nothing (intensity and ambient 0)
+// switches paths, so the two pictures must agree: the same shadow, the normal up to the horizon
+// map's 8-bit x and y (z rebuilt), within 3/255. The wall world's normals are tilted here, to
+// (0.51, −0.25, 0.63) before normalising, so that the rebuilt normal shows.
+TEST(SteepShadow, OneLightMarchesTheHorizonMapAsSeveralLightsFetchIt) {
+    if (!ensureGlContext()) return;
+    auto tilted = [](std::string text) {
+        for (std::size_t at = text.find("0x8080ff"); at != std::string::npos; at = text.find("0x8080ff", at))
+            text.replace(at, 8, "0xc160d0");
+        return text;
+    };
+    const std::string light = "DirectionalLight { direction -1 0 -1 }\n";
+    const RenderResult one = renderSteepShadow(tilted(wallWorld(light)), kWallSize, renderer::ShadowMethod::Horizon);
+    const RenderResult two = renderSteepShadow(
+        tilted(wallWorld(light + "DirectionalLight { direction 1 0 -1 intensity 0 ambientIntensity 0 }\n")), kWallSize,
+        renderer::ShadowMethod::Horizon);
+    const Rgba a{&one.rgba8, kWallSize};
+    const Rgba b{&two.rgba8, kWallSize};
+    int largest = 0, shadowed = 0;
+    for (int y = 0; y < kWallSize; ++y) {
+        for (int x = 0; x < kWallSize; ++x) {
+            for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(a.at(x, y, c) - b.at(x, y, c)));
+        }
+    }
+    const RenderResult plain = renderChecked(tilted(wallWorld(light)), kWallSize, kWallSize, BumpMethod::Steep);
+    const Rgba p{&plain.rgba8, kWallSize};
+    for (int x = 0; x < kWallLeft - 1; ++x) shadowed += a.at(x, kWallRow, 0) + 40 < p.at(x, kWallRow, 0) ? 1 : 0;
+    EXPECT_LE(largest, 3) << "largest difference " << largest;
+    EXPECT_GE(shadowed, 10);
 }
 
 // Two lights, from +x and from −x, each with ambient 0.4: where the wall blocks one
@@ -415,14 +449,37 @@ TEST(SteepShadow, ShadowRemovesOnlyThatLightsDiffuse) {
     }
 }
 
-// Texture fetches per pixel (RendererOptions::countTaps) at the centre of a head-on
-// quad (V.z ≈ 1) with a colour texture, for a map at the polygon (A = 1) and one all
-// at the deepest point (A = 0), lit head-on by one light; spec/techniques.md "Cost".
+// Texture fetches per pixel (RendererOptions::countTaps) at the centre of a head-on quad (V.z ≈ 1)
+// with a colour texture and a 1×1 normal map of alpha `alpha` (hex), lit by `lights`.
+float centreTaps(const std::string& lights, const char* alpha, BumpMethod method, renderer::ShadowMethod shadow) {
+    constexpr int kSize = 32;
+    Quad quad;
+    quad.color = "PixelTexture { image 1 1 3 0xffffff }";
+    quad.normalMap = std::string("PixelTexture { image 1 1 4 0x8080ff") + alpha + " }";
+    auto loaded = loadWorldString(world("Viewpoint { position 0 0 3 }\n" + lights + quadShape(quad)));
+    EXPECT_FALSE(loaded->diagnostics.hasErrors()) << loaded->messages();
+    renderer::RendererOptions options;
+    options.method = method;
+    options.technique.shadowMethod = shadow;
+    options.countTaps = true;
+    renderer::Renderer renderer(loaded->diagnostics, options);
+    renderer.setWorld(loaded->world, loaded->sources);
+    renderer::OffscreenTarget target(kSize, kSize, renderer::TargetFormat::Rgba32F);
+    target.bind();
+    renderer.drawFrame(renderer::initialCamera(loaded->world, 0, kSize, kSize));
+    const std::vector<float> pixels = target.readRgbaFloat();
+    EXPECT_EQ(renderer::takeGlErrors(), "");
+    return pixels[(static_cast<std::size_t>(kSize / 2) * kSize + kSize / 2) * 4];
+}
+
+// Per method, for a map at the polygon (A = 1) and one all at the deepest point (A = 0), lit
+// head-on by one light; spec/techniques.md "Cost".
 // A = 0 head-on: steep marches all round(mix(30, 10, 1)) = 10 layers (11 heights),
 // relief takes parallax's guess from the entry without a step (the shift is nil at the
 // centre, far within half a pixel, so the entry's texel also gives the normal: no fetch),
 // steep-shadow's march adds round(mix(24, 8, 1)) − 1 = 7 shadow steps (none at A = 1, where
-// nothing can rise above the point) and its horizon one fetch, castle-steep's float steps end
+// nothing can rise above the point) and its horizon nothing (the one light's horizon is in the
+// march's last texel; HeightTechniqueCost.SeveralLightsFetchTheirHorizons), castle-steep's float steps end
 // after 10 or 11 decrements. The steep family and relief read the normal from the height
 // texel at their result (no normal fetch; at A = 1 that is the entry); castle-steep, like
 // Castle, fetches the normal at the unshifted uv.
@@ -439,41 +496,33 @@ TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
     constexpr TapCase kCases[] = {
         {BumpMethod::None, 1, 1, 1},         {BumpMethod::Normal, 2, 2, 2},
         {BumpMethod::Parallax, 3, 3, 3},     {BumpMethod::ParallaxLimited, 3, 3, 3},
-        {BumpMethod::Steep, 2, 12, 12},      {BumpMethod::SteepShadow, 3, 13, 13},
+        {BumpMethod::Steep, 2, 12, 12},      {BumpMethod::SteepShadow, 2, 12, 12},
         {BumpMethod::SteepShadow, 2, 19, 19, renderer::ShadowMethod::March},
         {BumpMethod::Relief, 2, 2, 2},       {BumpMethod::CastleSteep, 3, 13, 14},
     };
-    constexpr int kSize = 32;
     for (const TapCase& c : kCases) {
         for (const char* alpha : {"ff", "00"}) {
             SCOPED_TRACE(std::string(renderer::bumpMethodName(c.method)) + " " +
                          std::string(renderer::shadowMethodName(c.shadow)) + " alpha " + alpha);
-            Quad quad;
-            quad.color = "PixelTexture { image 1 1 3 0xffffff }";
-            quad.normalMap = std::string("PixelTexture { image 1 1 4 0x8080ff") + alpha + " }";
-            auto loaded = loadWorldString(
-                world("Viewpoint { position 0 0 3 }\nDirectionalLight { direction 0 0 -1 }\n" + quadShape(quad)));
-            ASSERT_FALSE(loaded->diagnostics.hasErrors()) << loaded->messages();
-            renderer::RendererOptions options;
-            options.method = c.method;
-            options.technique.shadowMethod = c.shadow;
-            options.countTaps = true;
-            renderer::Renderer renderer(loaded->diagnostics, options);
-            renderer.setWorld(loaded->world, loaded->sources);
-            renderer::OffscreenTarget target(kSize, kSize, renderer::TargetFormat::Rgba32F);
-            target.bind();
-            renderer.drawFrame(renderer::initialCamera(loaded->world, 0, kSize, kSize));
-            const std::vector<float> pixels = target.readRgbaFloat();
-            const float taps = pixels[(static_cast<std::size_t>(kSize / 2) * kSize + kSize / 2) * 4];
+            const float taps = centreTaps("DirectionalLight { direction 0 0 -1 }\n", alpha, c.method, c.shadow);
             if (alpha[0] == 'f') {
                 EXPECT_EQ(taps, float(c.atPolygon));
             } else {
                 EXPECT_GE(taps, float(c.deepMin));
                 EXPECT_LE(taps, float(c.deepMax));
             }
-            EXPECT_EQ(renderer::takeGlErrors(), "");
         }
     }
+}
+
+// steep-shadow's horizon with two lights lit head-on, on the quad of CountsTexelTapsPerPixel: the
+// march reads the normal map as steep does (2 taps at A = 1, 12 at A = 0) and each light's horizon
+// is one fetch more.
+TEST(HeightTechniqueCost, SeveralLightsFetchTheirHorizons) {
+    if (!ensureGlContext()) return;
+    const std::string lights = "DirectionalLight { direction 0 0 -1 }\nDirectionalLight { direction 0 0 -1 }\n";
+    EXPECT_EQ(centreTaps(lights, "ff", BumpMethod::SteepShadow, renderer::ShadowMethod::Horizon), 4.0f);
+    EXPECT_EQ(centreTaps(lights, "00", BumpMethod::SteepShadow, renderer::ShadowMethod::Horizon), 14.0f);
 }
 
 // Golden images: tests/data/techniques/<world>.<method>.png, thresholds in golden.tsv.
