@@ -52,6 +52,7 @@ struct DrawItem {
     unsigned normalMap = 0;
     unsigned heightMap = 0;
     const GpuTexture* horizon = nullptr;  ///< Only for a technique that usesHorizonMap().
+    float maxHeight = 1.0f;               ///< DrawContext::maxHeight.
     int textureMode = 0;
     bool lit = true;
     bool transparent = false;
@@ -311,9 +312,11 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
             key.bumpSet = std::min<std::uint8_t>(shape.bump.texCoordSet, kMaxTexCoordSets - 1);
             key.tangents = mesh->hasTangents;
             item.normalMap = normalMap.texture.id();
+            item.maxHeight = static_cast<float>(normalMap.maxAlpha) / 255.0f;
             if (heightMap != nullptr && heightMap->ok()) {
                 key.heightMap = true;
                 item.heightMap = heightMap->texture.id();
+                item.maxHeight = static_cast<float>(heightMap->maxRed) / 255.0f;
             }
             item.technique = technique.get();
             if (technique->usesHorizonMap()) useHorizonMap(item, key);
@@ -521,6 +524,7 @@ void Renderer::Impl::drawItem(const DrawItem& item, const glm::dmat4& eyeFromWor
     context.textureMode = item.textureMode;
     context.diffuseSet = item.key.diffuseSet;
     context.statistics = &statistics;
+    context.maxHeight = item.maxHeight;
     if (item.horizon != nullptr) {
         context.horizonMap = item.horizon->texture.id();
         context.horizonLevelOffset = item.horizon->baseLevel;

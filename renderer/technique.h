@@ -99,6 +99,9 @@ struct DrawContext {
     unsigned horizonMap = 0;
     /// The height map's mip level that the horizon map's level 0 stands for (kMaxHorizonSide).
     int horizonLevelOffset = 0;
+    /// The highest height A the shape's heights reach (the separate height map's largest red, else
+    /// the normal map's largest alpha, in [0, 1]; 1 without a normal map).
+    float maxHeight = 1.0f;
 
     /// An RGB(A) colour texture takes the place of the diffuse colour (VRML 2.0 / X3D 3), instead
     /// of multiplying it (X3D 4): spec/rendering.md "Colours and textures".

@@ -205,13 +205,18 @@ const GpuTexture& TextureCache::get(const nodes::Node& node, Statistics& statist
         for (std::size_t i = 1; i < texels.bytes.size(); i += stride)
             texels.bytes[i] = static_cast<std::uint8_t>(255 - texels.bytes[i]);
     }
+    const auto stride = static_cast<std::size_t>(texels.channels);
+    std::uint8_t maxRed = 0;
+    for (std::size_t i = 0; i < texels.bytes.size(); i += stride) maxRed = std::max(maxRed, texels.bytes[i]);
+    result.maxRed = maxRed;
     if (texels.channels == 2 || texels.channels == 4) {
-        for (std::size_t i = static_cast<std::size_t>(texels.channels) - 1; i < texels.bytes.size(); i += texels.channels) {
-            if (texels.bytes[i] < 255) {
-                result.translucent = true;
-                break;
-            }
+        std::uint8_t minAlpha = 255, maxAlpha = 0;
+        for (std::size_t i = stride - 1; i < texels.bytes.size(); i += stride) {
+            minAlpha = std::min(minAlpha, texels.bytes[i]);
+            maxAlpha = std::max(maxAlpha, texels.bytes[i]);
         }
+        result.translucent = minAlpha < 255;
+        result.maxAlpha = maxAlpha;
     }
 
     static constexpr GLenum kFormats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};

@@ -38,6 +38,7 @@ public:
     std::string_view fragmentHooks() const override { return hooks_; }
     void bind(const DrawContext& context) const override {
         glUniform1f(context.program->uniform("bumpLayerScale"), layerScale_);
+        glUniform1f(context.program->uniform("bumpHeadroom"), 1.0f - context.maxHeight);
     }
     /// TechniqueOptions::layerScale; a uniform, so changing it compiles nothing.
     void setLayerScale(float scale) { layerScale_ = scale; }

@@ -27,6 +27,11 @@ struct GpuTexture {
     int height = 0;
     /// Horizon maps: the source's mip level that this texture's level 0 stands for.
     int baseLevel = 0;
+    /// The largest red and alpha values of the texels as the shaders read them (alpha 255 without
+    /// an alpha channel, red = the intensity of an intensity texture): no filtered read of any
+    /// level exceeds them, so the height marches skip the layers above the highest height.
+    std::uint8_t maxRed = 255;
+    std::uint8_t maxAlpha = 255;
     bool ok() const { return texture.id() != 0; }
 };
 

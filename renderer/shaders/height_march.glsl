@@ -167,16 +167,22 @@ struct BumpHit {
     float height;
 };
 
+// 1 − the highest height A of the shape's map (DrawContext::maxHeight, set by HeightTechnique::bind;
+// 0, no headroom, where nothing sets it): no filtered read of any level exceeds that height.
+uniform float bumpHeadroom;
+
 // Linear search down the ray from the polygon (layer 1 at `entryUV`) to the deepest
 // point (layer 0 at entryUV + layers·stepUV). Layer i is at 1 − i/layers; the march stops
 // at the first i with A(uv_i) ≥ layer_i. The ray reaches layer 0 at i = layers, where
 // A ≥ 0 = layer always holds, so the march stops by then: at most layers + 1 height taps,
-// layers ≤ BUMP_MAX_LAYERS. Only the layer index and the last height live across
-// iterations (llvmpipe keeps every variable a loop writes in memory, with masked stores),
-// and uv_i is computed from the entry (no accumulated error).
+// layers ≤ BUMP_MAX_LAYERS. No layer above the map's highest height can stop it (that needs
+// i ≥ bumpHeadroom·layers), so it starts at the first layer i₀ that can: the same hit,
+// i₀ taps fewer (the 1e-3 keeps the product's rounding from skipping that layer). Only the
+// layer index and the last height live across iterations (llvmpipe keeps every variable a loop
+// writes in memory, with masked stores), and uv_i is computed from the entry (no accumulated error).
 BumpHit bumpMarchDown(vec2 entryUV, vec2 stepUV, int layers) {
-    int hit = 0;
-    float height = bumpFetchMarchHeight(entryUV);
+    int hit = clamp(int(ceil(bumpHeadroom * float(layers) - 1e-3)), 0, layers);
+    float height = bumpFetchMarchHeight(entryUV + float(hit) * stepUV);
     for (int i = 0; i < BUMP_MAX_LAYERS; ++i) {
         if (hit >= layers || height >= 1.0 - float(hit) / float(layers)) break;
         ++hit;

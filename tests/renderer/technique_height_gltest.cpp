@@ -450,12 +450,13 @@ TEST(SteepShadow, ShadowRemovesOnlyThatLightsDiffuse) {
 }
 
 // Texture fetches per pixel (RendererOptions::countTaps) at the centre of a head-on quad (V.z ≈ 1)
-// with a colour texture and a 1×1 normal map of alpha `alpha` (hex), lit by `lights`.
-float centreTaps(const std::string& lights, const char* alpha, BumpMethod method, renderer::ShadowMethod shadow) {
+// with a colour texture and the normal map `image` (an SFImage), lit by `lights`.
+float centreTaps(const std::string& lights, const std::string& image, BumpMethod method,
+                 renderer::ShadowMethod shadow = renderer::ShadowMethod::Horizon) {
     constexpr int kSize = 32;
     Quad quad;
     quad.color = "PixelTexture { image 1 1 3 0xffffff }";
-    quad.normalMap = std::string("PixelTexture { image 1 1 4 0x8080ff") + alpha + " }";
+    quad.normalMap = "PixelTexture { image " + image + " }";
     auto loaded = loadWorldString(world("Viewpoint { position 0 0 3 }\n" + lights + quadShape(quad)));
     EXPECT_FALSE(loaded->diagnostics.hasErrors()) << loaded->messages();
     renderer::RendererOptions options;
@@ -472,8 +473,12 @@ float centreTaps(const std::string& lights, const char* alpha, BumpMethod method
     return pixels[(static_cast<std::size_t>(kSize / 2) * kSize + kSize / 2) * 4];
 }
 
-// Per method, for a map at the polygon (A = 1) and one all at the deepest point (A = 0), lit
-// head-on by one light; spec/techniques.md "Cost".
+// A map at the polygon (A = 1), and one whose centre is at the deepest point (A = 0) but whose
+// highest height is 1 (4 × 1 texels, the first at A = 1; the centre pixel reads texels 1 and 2).
+constexpr const char* kAtPolygon = "1 1 4 0x8080ffff";
+constexpr const char* kDeepCentre = "4 1 4 0x8080ffff 0x8080ff00 0x8080ff00 0x8080ff00";
+
+// Per method, for those two maps, lit head-on by one light; spec/techniques.md "Cost".
 // A = 0 head-on: steep marches all round(mix(30, 10, 1)) = 10 layers (11 heights),
 // relief takes parallax's guess from the entry without a step (the shift is nil at the
 // centre, far within half a pixel, so the entry's texel also gives the normal: no fetch),
@@ -501,11 +506,11 @@ TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
         {BumpMethod::Relief, 2, 2, 2},       {BumpMethod::CastleSteep, 3, 13, 14},
     };
     for (const TapCase& c : kCases) {
-        for (const char* alpha : {"ff", "00"}) {
+        for (const char* image : {kAtPolygon, kDeepCentre}) {
             SCOPED_TRACE(std::string(renderer::bumpMethodName(c.method)) + " " +
-                         std::string(renderer::shadowMethodName(c.shadow)) + " alpha " + alpha);
-            const float taps = centreTaps("DirectionalLight { direction 0 0 -1 }\n", alpha, c.method, c.shadow);
-            if (alpha[0] == 'f') {
+                         std::string(renderer::shadowMethodName(c.shadow)) + " image " + image);
+            const float taps = centreTaps("DirectionalLight { direction 0 0 -1 }\n", image, c.method, c.shadow);
+            if (image == kAtPolygon) {
                 EXPECT_EQ(taps, float(c.atPolygon));
             } else {
                 EXPECT_GE(taps, float(c.deepMin));
@@ -521,8 +526,23 @@ TEST(HeightTechniqueCost, CountsTexelTapsPerPixel) {
 TEST(HeightTechniqueCost, SeveralLightsFetchTheirHorizons) {
     if (!ensureGlContext()) return;
     const std::string lights = "DirectionalLight { direction 0 0 -1 }\nDirectionalLight { direction 0 0 -1 }\n";
-    EXPECT_EQ(centreTaps(lights, "ff", BumpMethod::SteepShadow, renderer::ShadowMethod::Horizon), 4.0f);
-    EXPECT_EQ(centreTaps(lights, "00", BumpMethod::SteepShadow, renderer::ShadowMethod::Horizon), 14.0f);
+    EXPECT_EQ(centreTaps(lights, kAtPolygon, BumpMethod::SteepShadow), 4.0f);
+    EXPECT_EQ(centreTaps(lights, kDeepCentre, BumpMethod::SteepShadow), 14.0f);
+}
+
+// The steep family's march starts at the first layer at or below the map's highest height: with
+// every texel at A = 0 (head-on, 10 layers) at layer 10, one height instead of 11; at A = 128/255
+// at layer 5 (0.5 ≤ 0.502 < 0.6), where it stops. The march shadow of A* = 0 keeps its 7 steps.
+// (castle-steep, Castle's own march, always starts at the top: CountsTexelTapsPerPixel.)
+TEST(HeightTechniqueCost, MarchStartsAtTheHighestHeight) {
+    if (!ensureGlContext()) return;
+    const std::string light = "DirectionalLight { direction 0 0 -1 }\n";
+    for (const char* image : {"1 1 4 0x8080ff00", "1 1 4 0x8080ff80"}) {
+        SCOPED_TRACE(image);
+        EXPECT_EQ(centreTaps(light, image, BumpMethod::Steep), 2.0f);
+        EXPECT_EQ(centreTaps(light, image, BumpMethod::SteepShadow), 2.0f);
+    }
+    EXPECT_EQ(centreTaps(light, "1 1 4 0x8080ff00", BumpMethod::SteepShadow, renderer::ShadowMethod::March), 9.0f);
 }
 
 // Golden images: tests/data/techniques/<world>.<method>.png, thresholds in golden.tsv.
