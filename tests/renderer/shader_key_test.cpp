@@ -44,6 +44,7 @@ TEST(ShaderKey, DistinctFeaturesGiveDistinctBits) {
     variant([](ShaderKey& k) { k.bumpSet = 2; });
     variant([](ShaderKey& k) { k.techniqueBits = 5; });
     variant([](ShaderKey& k) { k.eyePosition = false; });
+    variant([](ShaderKey& k) { k.horizonMarch = true; });
 }
 
 TEST(ShaderKey, PreludeDefinesExactlyTheSetFeatures) {
@@ -67,6 +68,13 @@ TEST(ShaderKey, PreludeDefinesExactlyTheSetFeatures) {
     plain.eyePosition = false;
     EXPECT_EQ(definePrelude(plain), "#define BUMP_METHOD_NONE 1\n#define TECHNIQUE_BITS 0\n");
     EXPECT_EQ(describe(plain), "surface/none-eyeposition");
+    ShaderKey shadowed;
+    shadowed.bump = BumpMethod::SteepShadow;
+    shadowed.horizonMarch = true;
+    EXPECT_EQ(definePrelude(shadowed),
+              "#define BUMP_METHOD_STEEP_SHADOW 1\n#define HAS_EYE_POSITION 1\n#define HORIZON_MARCH 1\n"
+              "#define TECHNIQUE_BITS 0\n");
+    EXPECT_EQ(describe(shadowed), "surface/steep-shadow+horizonmarch");
 }
 
 TEST(Technique, NoneIsBuiltInAndNormalIsRegistered) {
