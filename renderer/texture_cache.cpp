@@ -318,14 +318,20 @@ void horizonLayer(std::span<const float> slopes, std::size_t width, std::size_t 
         if (wrap) return static_cast<std::size_t>(((i % n) + n) % n);
         return static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(i, 0, n - 1));
     };
+    // The two columns each texel reads, found once per layer (a per-texel modulo took most of the time).
+    std::vector<std::size_t> columns(2 * width);
+    for (std::size_t x = 0; x < width; ++x) {
+        const auto px = static_cast<std::ptrdiff_t>(x) + floorX;
+        columns[2 * x] = index(px, width, options.wrapX);
+        columns[2 * x + 1] = index(px + 1, width, options.wrapX);
+    }
     for (std::size_t y = 0; y < height; ++y) {
         const auto py = static_cast<std::ptrdiff_t>(y) + floorY;
         const float* row0 = field + index(py, height, options.wrapY) * width;
         const float* row1 = field + index(py + 1, height, options.wrapY) * width;
         for (std::size_t x = 0; x < width; ++x) {
-            const auto px = static_cast<std::ptrdiff_t>(x) + floorX;
-            const std::size_t x0 = index(px, width, options.wrapX);
-            const std::size_t x1 = index(px + 1, width, options.wrapX);
+            const std::size_t x0 = columns[2 * x];
+            const std::size_t x1 = columns[2 * x + 1];
             const float top = row0[x0] + fx * (row0[x1] - row0[x0]);
             const float bottom = row1[x0] + fx * (row1[x1] - row1[x0]);
             const float value = std::clamp(top + fy * (bottom - top), 0.0f, 1.0f);
