@@ -11,6 +11,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/assert.h"
 #include "core/diagnostics.h"
 #include "geometry/mesh_cache.h"
 #include "internal/gl.h"
@@ -519,6 +520,8 @@ void Renderer::Impl::drawItem(const DrawItem& item, const glm::dmat4& eyeFromWor
     else glDisable(GL_CULL_FACE);
 
     computeEyeLights(item, eyeFromWorld, worldCenter);
+    BUMPVIEW_ASSERT(!item.key.horizonMarch || eyeLights.size() <= 1,
+                    "renderer: eyeLightCount() disagrees with computeEyeLights()");
     DrawContext context{shape, item.mesh->names, item.program, eyeFromLocal, clipFromEye, eyeNormalFromLocal,
                         item.diffuseTexture, item.normalMap, item.heightMap, eyeLights};
     context.textureMode = item.textureMode;
