@@ -10,6 +10,8 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include "core/parallel.h"
+
 namespace bumpview::core {
 
 void adviseHugePages(const void* data, std::size_t bytes) {
@@ -19,6 +21,24 @@ void adviseHugePages(const void* data, std::size_t bytes) {
     const std::uintptr_t last = (begin + bytes) / kHugePage * kHugePage;
     // madvise(2) needs page-aligned ranges; a partial huge page at either end stays as it is.
     if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+void populateForWriting(void* data, std::size_t bytes, std::size_t threads) {
+#if defined(MADV_POPULATE_WRITE)
+    if (bytes < kHugePageBytes) return;
+    static const auto kPage = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    const auto begin = reinterpret_cast<std::uintptr_t>(data);
+    const std::size_t parts = std::clamp<std::size_t>(bytes / kHugePageBytes, 1, std::max<std::size_t>(threads, 1));
+    parallelRanges(bytes, parts, [&](std::size_t, std::size_t from, std::size_t to) {
+        const std::uintptr_t first = (begin + from + kPage - 1) / kPage * kPage;
+        const std::uintptr_t last = (begin + to) / kPage * kPage;
+        if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);
+    });
+#else
+    (void)data;
+    (void)bytes;
+    (void)threads;
+#endif
 }
 
 namespace {

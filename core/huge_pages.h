@@ -10,6 +10,16 @@ namespace bumpview::core {
 /// (bench/RESULTS.md). Only advice: ignored where huge pages are off or unsupported.
 void adviseHugePages(const void* data, std::size_t bytes);
 
+/// Faults in the pages of a fresh block that is about to be filled, [data, data + bytes), on
+/// up to `threads` threads (madvise MADV_POPULATE_WRITE, one huge page per thread at least).
+/// On this project's VMs the first write to a fresh page is the dearest part of filling a big
+/// array (the kernel clears it, and the hypervisor backs it), and a zero-filling resize() does
+/// it on one thread: two threads took 12 % off the mesh's load (bench/RESULTS.md, "Fresh pages
+/// of big values"). Blocks under one huge page, and kernels without the call (before Linux
+/// 5.14), are left to fault when written. The contents are unchanged (a fresh block reads as
+/// zeros either way).
+void populateForWriting(void* data, std::size_t bytes, std::size_t threads);
+
 /// The size of a transparent huge page on x86-64 and AArch64 with 4 KiB base pages.
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 

@@ -633,9 +633,11 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
     // Pass 2: the threads take the chunks in turn again (a thread that the machine's load holds
     // back delays the value by one chunk, not by a fixed share) and write each from its first
     // number's place on.
+    const std::size_t readers = std::min(threads_, last + 1);
     const std::size_t kept = out.size();
     out.reserve(kept + numbers / kCount);
     core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
+    core::populateForWriting(out.data() + kept, numbers / kCount * sizeof(T), readers);
     out.resize(kept + numbers / kCount);
     auto* bytes = reinterpret_cast<unsigned char*>(out.data() + kept);
     std::atomic<std::size_t> nextToRead{0};
@@ -646,7 +648,6 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
     std::size_t unread = 0;
     const char* released = here;
     std::mutex releasing;
-    const std::size_t readers = std::min(threads_, last + 1);
     core::parallelRanges(readers, readers, [&](std::size_t, std::size_t, std::size_t) {
         for (std::size_t chunk = nextToRead++; chunk <= last && !failed.load(); chunk = nextToRead++) {
             if (!readNumbersInto<Number>(begins[chunk], begins[chunk + 1], counts[chunk],

@@ -67,6 +67,31 @@ TEST(ShortDecimal, RandomFloatsMatchFromChars) { expectRandomDecimalsMatch<float
 
 TEST(ShortDecimal, RandomDoublesMatchFromChars) { expectRandomDecimalsMatch<double>(2, 22, 30); }
 
+// The texts above end with the number; in a file more text follows it, and the fast path must
+// stop where from_chars stops, with the same value.
+TEST(ShortDecimal, NumbersFollowedByMoreTextMatchFromChars) {
+    const std::string after[] = {" ", ",", "]", " 0.5 1 2,", "\n-12.25e3,\n", "        x", "\t\t\t\t\t\t\t\t\t"};
+    std::mt19937_64 random{3};
+    int taken = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const std::string text = randomDecimal(random, 24, 14) + after[static_cast<std::size_t>(i) % std::size(after)];
+        taken += matchesFromChars<float>(text);
+        taken += matchesFromChars<double>(text);
+    }
+    EXPECT_GT(taken, 100000);
+    // Runs of digits and zeros of every length from 1 to 24, on both sides of the point.
+    for (int length = 1; length <= 24; ++length) {
+        const std::string digits(static_cast<std::size_t>(length), '7');
+        const std::string zeros(static_cast<std::size_t>(length), '0');
+        for (const std::string& number : {digits, zeros + "5", "0." + zeros + "31", digits + "." + digits, "-" + zeros + digits})
+            for (const char* next : {" ", ", 1 2 3 4 5 6 7 8"}) {
+                SCOPED_TRACE(number + next);
+                matchesFromChars<float>(number + next);
+                matchesFromChars<double>(number + next);
+            }
+    }
+}
+
 TEST(ShortDecimal, EverySignificandNearTheFloatLimitMatches) {
     // Around 2^24, where the float fast path ends, with every exponent it accepts and more.
     int taken = 0;

@@ -1,6 +1,9 @@
 // The lexer and the field-value parser shared by both encodings, and what the builder makes of them.
 #include <gtest/gtest.h>
 
+#include <random>
+#include <string>
+
 #include "parser/lexer.h"
 #include "parser/value_parser.h"
 #include "parser/writer.h"
@@ -101,6 +104,36 @@ TEST(ValueParser, LargeArraysKeepEveryValue) {
     const auto values = valueOf<nodes::MFInt32>(text, FieldType::MFInt32);
     ASSERT_EQ(values.size(), 10000u);
     for (int i = 0; i < 10000; ++i) ASSERT_EQ(values[static_cast<std::size_t>(i)], i);
+}
+
+TEST(ValueParser, RandomIntegersOfEveryLengthKeepTheirValues) {
+    // 1 to 12 digits (the longest are out of range, and the whole value is refused); every value
+    // that fits must come back exactly.
+    std::mt19937_64 random{7};
+    std::uniform_int_distribution<int> length{1, 12}, digit{0, 9}, sign{0, 2};
+    for (int round = 0; round < 2000; ++round) {
+        std::string text = "[";
+        nodes::MFInt32 expected;
+        bool valid = true;
+        for (int i = 0; i < 20; ++i) {
+            std::string number = sign(random) == 0 ? "-" : "";
+            const int digits = length(random);
+            number += static_cast<char>('1' + digit(random) % 9);
+            for (int d = 1; d < digits; ++d) number += static_cast<char>('0' + digit(random));
+            const long long value = std::stoll(number);
+            valid = valid && value >= INT32_MIN && value <= INT32_MAX;
+            expected.push_back(static_cast<std::int32_t>(value));
+            text += number + (i % 4 == 3 ? ",\n" : " ");
+        }
+        text += "]";
+        SCOPED_TRACE(text);
+        core::DiagnosticList sink;
+        FieldValue out;
+        ASSERT_EQ(parseValue(text, FieldType::MFInt32, out, sink), valid);
+        if (valid) {
+            ASSERT_EQ(*nodes::fieldIf<nodes::MFInt32>(out), expected);
+        }
+    }
 }
 
 TEST(ValueParser, ArraysMixTheFastAndTheGeneralForms) {
