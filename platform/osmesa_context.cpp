@@ -1,11 +1,62 @@
 #include "platform/osmesa_context.h"
 
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 namespace bumpview::platform {
+
+namespace {
+
+// OSMesa (and LLVM behind it) is loaded with dlopen when the first context is made, not linked:
+// relocating them took every bumpview process about 60 ms before main, `info` and `convert`
+// included (spec/rendering.md, "Loading OSMesa"). These are the four calls made of it.
+struct OsMesa {
+    decltype(&OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+    decltype(&OSMesaDestroyContext) destroyContext = nullptr;
+    decltype(&OSMesaMakeCurrent) makeCurrent = nullptr;
+    decltype(&OSMesaGetProcAddress) getProcAddress = nullptr;
+    std::string reason;  ///< Why it could not be loaded; empty when it was.
+};
+
+template <class F>
+bool resolve(void* handle, const char* name, F& out, std::string& reason) {
+    out = reinterpret_cast<F>(::dlsym(handle, name));
+    if (out == nullptr) reason = std::string{"it has no "} + name;
+    return out != nullptr;
+}
+
+// $BUMPVIEW_OSMESA_LIBRARY when set (then only there), else the library this build was
+// configured with, else its file name on the dynamic loader's search path (a moved install).
+// The handle stays open for the life of the process.
+OsMesa load() {
+    OsMesa api;
+    const char* chosen = std::getenv("BUMPVIEW_OSMESA_LIBRARY");
+    const bool named = chosen != nullptr && *chosen != '\0';
+    void* handle = ::dlopen(named ? chosen : BUMPVIEW_OSMESA_LIBRARY_PATH, RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr && !named) handle = ::dlopen(BUMPVIEW_OSMESA_LIBRARY_NAME, RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+        const char* error = ::dlerror();
+        api.reason = error != nullptr ? error : "dlopen failed";
+    } else if (!resolve(handle, "OSMesaCreateContextAttribs", api.createContextAttribs, api.reason) ||
+               !resolve(handle, "OSMesaDestroyContext", api.destroyContext, api.reason) ||
+               !resolve(handle, "OSMesaMakeCurrent", api.makeCurrent, api.reason) ||
+               !resolve(handle, "OSMesaGetProcAddress", api.getProcAddress, api.reason)) {
+        api.createContextAttribs = nullptr;
+    }
+    if (api.createContextAttribs == nullptr) api.reason = "cannot load OSMesa (" + api.reason + ")";
+    return api;
+}
+
+const OsMesa& osMesa() {
+    static const OsMesa api = load();
+    return api;
+}
+
+}  // namespace
 
 struct OsMesaContext::Impl {
     OSMesaContext context = nullptr;
@@ -17,6 +68,11 @@ struct OsMesaContext::Impl {
 std::unique_ptr<OsMesaContext> OsMesaContext::create(int width, int height, std::string& error) {
     if (width <= 0 || height <= 0) {
         error = "context size must be positive, got " + std::to_string(width) + "x" + std::to_string(height);
+        return nullptr;
+    }
+    const OsMesa& api = osMesa();
+    if (api.createContextAttribs == nullptr) {
+        error = api.reason;
         return nullptr;
     }
     // A compatibility profile: the fixed-function bump techniques (emboss, dot3)
@@ -34,7 +90,7 @@ std::unique_ptr<OsMesaContext> OsMesaContext::create(int width, int height, std:
                               OSMESA_CONTEXT_MINOR_VERSION,
                               5,
                               0};
-    OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+    OSMesaContext context = api.createContextAttribs(attributes, nullptr);
     if (context == nullptr) {
         error = "OSMesa could not create an OpenGL 4.5 compatibility context";
         return nullptr;
@@ -50,17 +106,20 @@ std::unique_ptr<OsMesaContext> OsMesaContext::create(int width, int height, std:
 OsMesaContext::OsMesaContext(std::unique_ptr<Impl> impl) : impl_{std::move(impl)} {}
 
 OsMesaContext::~OsMesaContext() {
-    if (impl_ && impl_->context != nullptr) OSMesaDestroyContext(impl_->context);
+    if (impl_ && impl_->context != nullptr) osMesa().destroyContext(impl_->context);
 }
 
 bool OsMesaContext::makeCurrent() {
-    return OSMesaMakeCurrent(impl_->context, impl_->pixels.data(), GL_UNSIGNED_BYTE, impl_->width,
-                             impl_->height) == GL_TRUE;
+    return osMesa().makeCurrent(impl_->context, impl_->pixels.data(), GL_UNSIGNED_BYTE, impl_->width,
+                                impl_->height) == GL_TRUE;
 }
 
 int OsMesaContext::width() const { return impl_->width; }
 int OsMesaContext::height() const { return impl_->height; }
 
-GlProc OsMesaContext::procAddress(const char* name) { return OSMesaGetProcAddress(name); }
+GlProc OsMesaContext::procAddress(const char* name) {
+    const OsMesa& api = osMesa();
+    return api.getProcAddress != nullptr ? api.getProcAddress(name) : nullptr;
+}
 
 }  // namespace bumpview::platform

@@ -50,6 +50,14 @@ set_tests_properties(bumpview_render_without_image_module PROPERTIES
   ENVIRONMENT "BUMPVIEW_OIIO_MODULE=${CMAKE_CURRENT_BINARY_DIR}/no_such_module.so"
   PASS_REGULAR_EXPRESSION "warning: cannot load any url of 'ImageTexture', the shape is drawn untextured; cannot read image '[^']*stones_color\\.png': the image library cannot be loaded \\([^)]*no_such_module\\.so[^)]*\\).*bumpview render: error: cannot write image '[^']*unwritten\\.png': the image library cannot be loaded")
 add_test(NAME bumpview_links_no_openimageio COMMAND sh -c "! ldd \"$1\" | grep -i openimageio" sh $<TARGET_FILE:bumpview>)
+# OSMesa is loaded when the first context is made (spec/rendering.md, "Loading OSMesa"): without it a
+# command that draws fails with the reason, and the programs do not link it (nor LLVM behind it).
+add_test(NAME bumpview_render_without_osmesa COMMAND sh -c "\"$@\" 2>&1; echo \"exit $?\"" sh $<TARGET_FILE:bumpview> render
+         ${PROJECT_SOURCE_DIR}/tests/data/conform/stones.x3dv --size 16x16 -o ${CMAKE_CURRENT_BINARY_DIR}/unwritten.png)
+set_tests_properties(bumpview_render_without_osmesa PROPERTIES
+  ENVIRONMENT "BUMPVIEW_OSMESA_LIBRARY=${CMAKE_CURRENT_BINARY_DIR}/no_such_osmesa.so"
+  PASS_REGULAR_EXPRESSION "^bumpview render: error: cannot load OSMesa \\([^)]*no_such_osmesa\\.so: cannot open shared object file[^)]*\\)\nexit 1\n$")
+add_test(NAME bumpview_links_no_osmesa COMMAND sh -c "! ldd \"$1\" | grep -i -e osmesa -e llvm" sh $<TARGET_FILE:bumpview>)
 # `convert` into another folder rewrites relative URLs (spec/nodes.md, "Conversion"): the output
 # finds its textures, EXTERNPROTO files and Inlines, which `check` would report missing.
 set(convert_urls ${CMAKE_CURRENT_BINARY_DIR}/convert_urls)
