@@ -37,9 +37,15 @@ Scene::~Scene() {
 
 Node& Scene::createNode(const NodeType& type, core::SourceLoc loc) {
     if (blocks_.empty() || blocks_.back().used == blocks_.back().capacity) {
-        const std::size_t wanted = blocks_.empty() ? 16 : std::min<std::size_t>(blocks_.back().capacity * 2, 65536);
-        // Whole huge pages: faulting fresh node memory in 4 KiB pages was most of the time of a
-        // 100k-node world, and unaligned blocks still faulted their partial 2 MiB ends that way.
+        // Blocks double from 16 nodes up to 1024, and the next is the largest: the blocks in
+        // between are under a huge page and faulted in 4 KiB pages, about 10 us each on this
+        // project's VMs, so a world past a thousand nodes goes straight to huge pages
+        // (bench/RESULTS.md, "Straight to huge pages"). Whole huge pages: faulting fresh node
+        // memory in 4 KiB pages was most of the time of a 100k-node world, and unaligned blocks
+        // still faulted their partial 2 MiB ends that way.
+        constexpr std::size_t kSmallBlocks = 1024, kLargestBlock = 65536;
+        const std::size_t last = blocks_.empty() ? 0 : blocks_.back().capacity;
+        const std::size_t wanted = last == 0 ? 16 : last < kSmallBlocks ? last * 2 : kLargestBlock;
         const std::size_t bytes = core::hugePageRoundUp(wanted * sizeof(Node));
         static_assert(alignof(Node) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
         auto* memory = static_cast<std::byte*>(core::allocateHugePageBlock(bytes));
@@ -61,7 +67,12 @@ void* Scene::FieldArena::do_allocate(std::size_t bytes, std::size_t alignment) {
     if (next_ == nullptr || std::align(alignment, bytes, next_, left_) == nullptr) {
         constexpr std::size_t kFirstChunk = std::size_t{4} << 10;
         constexpr std::size_t kLastChunk = std::size_t{32} << 20;
-        const std::size_t grown = chunks_.empty() ? kFirstChunk : std::min(chunks_.back().size * 2, kLastChunk);
+        // As for node blocks: past 64 KiB the next chunk is at least a huge page.
+        constexpr std::size_t kSmallChunks = std::size_t{64} << 10;
+        const std::size_t last = chunks_.empty() ? 0 : chunks_.back().size;
+        const std::size_t grown = last == 0             ? kFirstChunk
+                                  : last < kSmallChunks ? last * 2
+                                                        : std::min(std::max(last * 2, core::kHugePageBytes), kLastChunk);
         const std::size_t size = core::hugePageRoundUp(std::max(grown, bytes + alignment));
         chunks_.reserve(chunks_.size() + 1);  // so that recording the chunk cannot throw and leak it
         auto* chunk = static_cast<std::byte*>(core::allocateHugePageBlock(size));

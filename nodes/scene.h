@@ -143,18 +143,19 @@ public:
     void setUrl(std::string url) { url_ = std::move(url); }
 
 private:
-    /// Nodes live in blocks that double in size (16 up to about 65536 nodes), so a big world costs
-    /// a few allocations instead of one per few nodes; they never move. Blocks of 2 MiB and more
-    /// are whole huge pages (core::allocateHugePageBlock).
+    /// Nodes live in blocks that double in size from 16 nodes up to 1024, then hold about 65536
+    /// each, so a big world costs a few allocations instead of one per few nodes; they never move.
+    /// Blocks of 2 MiB and more are whole huge pages (core::allocateHugePageBlock).
     struct NodeBlock {
         std::unique_ptr<std::byte[], core::HugePageBlockDeleter> bytes;
         std::size_t capacity = 0;
         std::size_t used = 0;
     };
     /// The nodes' stored fields and Rare parts, packed one after the other in chunks that double
-    /// from 4 KiB to 32 MiB, instead of one heap allocation per node. Chunks of 1 MiB and more are
-    /// whole huge pages, all of which the arena uses. Nothing is freed before the scene: a node's
-    /// fields are reserved once from what the last node of its type stored, so regrowth is rare.
+    /// from 4 KiB to 64 KiB, then from 2 MiB to 32 MiB, instead of one heap allocation per node.
+    /// Chunks of 1 MiB and more are whole huge pages, all of which the arena uses. Nothing is
+    /// freed before the scene: a node's fields are reserved once from what the last node of its
+    /// type stored, so regrowth is rare.
     /// A size-class pool raised a 100k-node world's peak by 15 MB (56-byte entries rounded to 64,
     /// a partly used chunk per size); bench/RESULTS.md. Declared before the node blocks, so it
     /// outlives the nodes.
