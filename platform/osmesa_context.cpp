@@ -23,9 +23,9 @@ struct OsMesa {
 };
 
 template <class F>
-bool resolve(void* handle, const char* name, F& out, std::string& reason) {
+bool resolve(void* handle, const char* path, const char* name, F& out, std::string& reason) {
     out = reinterpret_cast<F>(::dlsym(handle, name));
-    if (out == nullptr) reason = std::string{"it has no "} + name;
+    if (out == nullptr) reason = std::string{path} + " has no " + name;
     return out != nullptr;
 }
 
@@ -36,19 +36,24 @@ OsMesa load() {
     OsMesa api;
     const char* chosen = std::getenv("BUMPVIEW_OSMESA_LIBRARY");
     const bool named = chosen != nullptr && *chosen != '\0';
-    void* handle = ::dlopen(named ? chosen : BUMPVIEW_OSMESA_LIBRARY_PATH, RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr && !named) handle = ::dlopen(BUMPVIEW_OSMESA_LIBRARY_NAME, RTLD_NOW | RTLD_LOCAL);
+    const char* path = named ? chosen : BUMPVIEW_OSMESA_LIBRARY_PATH;
+    void* handle = ::dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr && !named) {
+        path = BUMPVIEW_OSMESA_LIBRARY_NAME;
+        handle = ::dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    }
     if (handle == nullptr) {
         const char* error = ::dlerror();
         api.reason = error != nullptr ? error : "dlopen failed";
-    } else if (!resolve(handle, "OSMesaCreateContextAttribs", api.createContextAttribs, api.reason) ||
-               !resolve(handle, "OSMesaDestroyContext", api.destroyContext, api.reason) ||
-               !resolve(handle, "OSMesaMakeCurrent", api.makeCurrent, api.reason) ||
-               !resolve(handle, "OSMesaGetProcAddress", api.getProcAddress, api.reason)) {
-        api.createContextAttribs = nullptr;
+    } else if (resolve(handle, path, "OSMesaCreateContextAttribs", api.createContextAttribs, api.reason) &&
+               resolve(handle, path, "OSMesaDestroyContext", api.destroyContext, api.reason) &&
+               resolve(handle, path, "OSMesaMakeCurrent", api.makeCurrent, api.reason) &&
+               resolve(handle, path, "OSMesaGetProcAddress", api.getProcAddress, api.reason)) {
+        return api;
     }
-    if (api.createContextAttribs == nullptr) api.reason = "cannot load OSMesa (" + api.reason + ")";
-    return api;
+    OsMesa missing;  // none of its calls, so that nothing is used of a library that lacks one
+    missing.reason = "cannot load OSMesa (" + api.reason + ")";
+    return missing;
 }
 
 const OsMesa& osMesa() {
