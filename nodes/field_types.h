@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <memory_resource>
 #include <string>
 #include <type_traits>
 #include <string_view>
@@ -116,7 +117,10 @@ using MFColorRGBA = std::vector<SFColorRGBA>;
 using SFImage = Image;
 using MFImage = std::vector<Image>;
 using SFNode = Node*;  ///< Non-owning; the Scene owns every node. nullptr is NULL.
-using MFNode = std::vector<Node*>;
+/// A node's MFNode fields live in its scene's memory (Node::value() makes them so), so that a
+/// world of many small groups costs no heap allocation per children list; a list made elsewhere
+/// uses the default resource, and copies of one do too.
+using MFNode = std::pmr::vector<Node*>;
 using SFMatrix3f = glm::mat3;
 using MFMatrix3f = std::vector<glm::mat3>;
 using SFMatrix4f = glm::mat4;

@@ -77,7 +77,7 @@ Node::StoredField& Node::storedField(std::size_t index) {
     while (at < storedCount_ && stored_[at].index < index) ++at;
     if (at < storedCount_ && stored_[at].index == index) return stored_[at];
     // The copy first: what follows only moves, so a failed copy leaves the node as it was.
-    StoredField inserted{static_cast<std::uint16_t>(index), false, type_->fields()[index].defaultValue};
+    StoredField inserted{static_cast<std::uint16_t>(index), false, defaultCopy(index)};
     if (storedCount_ == storedCapacity_) growStored(storedCapacity_ == 0 ? 1 : std::size_t{storedCapacity_} * 2);
     StoredField* const end = stored_ + storedCount_;
     if (at == storedCount_) {
@@ -89,6 +89,12 @@ Node::StoredField& Node::storedField(std::size_t index) {
     }
     ++storedCount_;
     return stored_[at];
+}
+
+FieldValue Node::defaultCopy(std::size_t index) const {
+    const FieldValue& value = type_->fields()[index].defaultValue;
+    if (const auto* nodes = std::get_if<MFNode>(&value)) return FieldValue{std::in_place_type<MFNode>, *nodes, memory_};
+    return value;
 }
 
 FieldValue& Node::value(std::size_t index) {

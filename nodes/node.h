@@ -96,6 +96,8 @@ private:
         FieldValue value;
     };
     const StoredField* stored(std::size_t index) const;
+    /// A copy of the field's default; an MFNode one in the node's memory.
+    FieldValue defaultCopy(std::size_t index) const;
     /// The stored entry of the field, inserted with a copy of the default if there is none.
     StoredField& storedField(std::size_t index);
     /// Moves the stored fields into room for `capacity` of them.

@@ -151,11 +151,12 @@ private:
         std::size_t capacity = 0;
         std::size_t used = 0;
     };
-    /// The nodes' stored fields and Rare parts, packed one after the other in chunks that double
-    /// from 4 KiB to 64 KiB, then from 2 MiB to 32 MiB, instead of one heap allocation per node.
-    /// Chunks of 1 MiB and more are whole huge pages, all of which the arena uses. Nothing is
-    /// freed before the scene: a node's fields are reserved once from what the last node of its
-    /// type stored, so regrowth is rare.
+    /// The nodes' stored fields, Rare parts and MFNode lists (and the roots list), packed one after
+    /// the other in chunks that double from 4 KiB to 64 KiB, then from 2 MiB to 32 MiB, instead of
+    /// one heap allocation per node or list. Chunks of 1 MiB and more are whole huge pages, all of
+    /// which the arena uses. Nothing is freed before the scene: a node's fields are reserved once
+    /// from what the last node of its type stored, so regrowth is rare; a growing list leaves its
+    /// old storage behind (at most as much again as the list).
     /// A size-class pool raised a 100k-node world's peak by 15 MB (56-byte entries rounded to 64,
     /// a partly used chunk per size); bench/RESULTS.md. Declared before the node blocks, so it
     /// outlives the nodes.
@@ -182,7 +183,7 @@ private:
     std::vector<NodeBlock> blocks_;
     std::size_t nodeCount_ = 0;
     SceneHeader header_;
-    MFNode roots_;
+    MFNode roots_{&fieldMemory_};
     std::vector<std::unique_ptr<ProtoDeclaration>> protos_;
     std::vector<Route> routes_;
     std::vector<Import> imports_;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <memory_resource>
 #include <string>
 #include <utility>
 #include <vector>
@@ -169,6 +171,34 @@ TEST(Scene, FieldStorageLargerThanAChunkAndManyNodesKeepTheirValues) {
         ASSERT_EQ(nodes[static_cast<std::size_t>(i)]->get<SFFloat>("shininess"), static_cast<float>(i));
         ASSERT_EQ(nodes[static_cast<std::size_t>(i)]->defName(), "N" + std::to_string(i));
     }
+}
+
+TEST(Scene, ChildrenListsAndRootsLiveInTheScenesMemory) {
+    Scene scene;
+    const NodeType& group = *NodeRegistry::standard().find("Group");
+    const auto children = static_cast<std::size_t>(group.fieldIndex("children"));
+    std::pmr::memory_resource* const heap = std::pmr::get_default_resource();
+    Node& parent = scene.createNode(group, {});
+    scene.roots().push_back(&parent);
+    EXPECT_NE(scene.roots().get_allocator().resource(), heap);
+    std::vector<Node*> made;
+    for (int i = 0; i < 1000; ++i) {
+        Node& child = scene.createNode(group, {});
+        std::get<MFNode>(parent.value(children)).push_back(&child);
+        made.push_back(&child);
+    }
+    const auto& list = parent.get<MFNode>("children");
+    EXPECT_NE(list.get_allocator().resource(), heap);
+    EXPECT_TRUE(std::equal(list.begin(), list.end(), made.begin(), made.end()));
+    // A list made on the heap and set whole is taken into the node's memory, elements and all.
+    Node& other = scene.createNode(group, {});
+    other.setValue(children, MFNode{made.begin(), made.begin() + 3});
+    const auto& taken = other.get<MFNode>("children");
+    EXPECT_NE(taken.get_allocator().resource(), heap);
+    EXPECT_EQ(taken, (MFNode{made[0], made[1], made[2]}));
+    EXPECT_TRUE(other.isSet(children));
+    // The type's default stays an empty list on the heap.
+    EXPECT_TRUE(std::get<MFNode>(group.fields()[children].defaultValue).empty());
 }
 
 TEST(FieldTypes, NamesRoundTrip) {
