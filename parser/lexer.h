@@ -122,6 +122,13 @@ public:
         if (mapping_ != nullptr)
             mapping_->releaseBetween(static_cast<std::size_t>(from - begin_), static_cast<std::size_t>(to - begin_));
     }
+    /// Whether the text is a mapped file's (whose bytes copyText() reads without the mapping).
+    bool textIsMapped() const { return mapping_ != nullptr && mapping_->mapped(); }
+    /// Copies [from, from + size) of a mapped text into `out` (MappedFile::copy); false when it
+    /// cannot (see there) or the text is not mapped.
+    bool copyText(const char* from, std::size_t size, char* out) const {
+        return textIsMapped() && mapping_->copy(static_cast<std::size_t>(from - begin_), size, out);
+    }
     /// How describeToken() names the end of the text ("end of file" by default).
     void setEndDescription(const char* description) { endDescription_ = description; }
 

@@ -53,7 +53,7 @@ bool readFile(int fd, char* data, std::size_t size, std::size_t threads, std::si
 
 }  // namespace
 
-std::shared_ptr<MappedFile> MappedFile::open(const std::string& path, std::size_t threads) {
+std::shared_ptr<MappedFile> MappedFile::open(const std::string& path, std::size_t threads, std::size_t maxReadBytes) {
     // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) return nullptr;
@@ -67,7 +67,7 @@ std::shared_ptr<MappedFile> MappedFile::open(const std::string& path, std::size_
         ::close(fd);
         return std::shared_ptr<MappedFile>{new MappedFile{nullptr, 0, Buffer{nullptr, core::HugePageBlockDeleter{0}}}};
     }
-    if (size <= kMaxReadBytes) {
+    if (size <= maxReadBytes) {
         // Huge pages: the read() of a 19 MB world otherwise faulted 4 700 fresh 4 KiB pages.
         const std::size_t bytes = core::hugePageRoundUp(size);
         Buffer owned{static_cast<char*>(core::allocateHugePageBlock(bytes)), core::HugePageBlockDeleter{bytes}};
@@ -79,14 +79,24 @@ std::shared_ptr<MappedFile> MappedFile::open(const std::string& path, std::size_
         return std::shared_ptr<MappedFile>{new MappedFile{data, done, std::move(owned)}};
     }
     void* data = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
-    ::close(fd);  // the mapping keeps the file referenced
-    if (data == MAP_FAILED) return nullptr;
+    if (data == MAP_FAILED) {
+        ::close(fd);
+        return nullptr;
+    }
     ::madvise(data, size, MADV_SEQUENTIAL);
-    return std::shared_ptr<MappedFile>{new MappedFile{static_cast<const char*>(data), size, Buffer{nullptr, core::HugePageBlockDeleter{0}}}};
+    return std::shared_ptr<MappedFile>{
+        new MappedFile{static_cast<const char*>(data), size, Buffer{nullptr, core::HugePageBlockDeleter{0}}, fd}};
 }
 
 MappedFile::~MappedFile() {
     if (mapped()) ::munmap(const_cast<char*>(data_), size_);
+    if (fd_ >= 0) ::close(fd_);
+}
+
+bool MappedFile::copy(std::size_t offset, std::size_t size, char* out) const {
+    std::size_t done = 0;
+    return fd_ >= 0 && offset <= size_ && size <= size_ - offset && readAll(fd_, out, size, offset, done) &&
+           done == size;
 }
 
 void MappedFile::releaseBetween(std::size_t begin, std::size_t end) const {

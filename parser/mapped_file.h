@@ -21,8 +21,10 @@ public:
 
     /// Opens `path`; nullptr when it is not a regular file (directories and FIFOs are refused)
     /// or cannot be opened, read or mapped. An empty file gives an empty text. With `threads` ≥ 2,
-    /// a file of 16 MiB or more that is read has its second half read on another thread.
-    static std::shared_ptr<MappedFile> open(const std::string& path, std::size_t threads = 1);
+    /// a file of 16 MiB or more that is read has its second half read on another thread. Files
+    /// larger than `maxReadBytes` are mapped (the tests map small ones).
+    static std::shared_ptr<MappedFile> open(const std::string& path, std::size_t threads = 1,
+                                            std::size_t maxReadBytes = kMaxReadBytes);
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;
     ~MappedFile();
@@ -36,14 +38,21 @@ public:
     void releaseBefore(std::size_t offset) const { releaseBetween(0, offset); }
     /// Same for the pages that lie wholly inside [begin, end); safe to call from several threads.
     void releaseBetween(std::size_t begin, std::size_t end) const;
+    /// Copies the `size` bytes of a mapping's text from `offset` into `out` with pread, without
+    /// touching the mapping: on this VM the first read of each mapped 4 KiB page costs about 2 us,
+    /// so reading a 97 MB mapping once takes 40 ms on two threads and copying it into reused
+    /// buffers 13 ms (bench/RESULTS.md). Safe to call from several threads. False when the file
+    /// is not mapped, no longer holds those bytes (another program shrank it) or a read fails.
+    bool copy(std::size_t offset, std::size_t size, char* out) const;
 
 private:
     using Buffer = std::unique_ptr<char[], core::HugePageBlockDeleter>;
-    MappedFile(const char* data, std::size_t size, Buffer owned)
-        : data_{data}, size_{size}, owned_{std::move(owned)} {}
+    MappedFile(const char* data, std::size_t size, Buffer owned, int fd = -1)
+        : data_{data}, size_{size}, owned_{std::move(owned)}, fd_{fd} {}
     const char* data_;
     std::size_t size_;
     Buffer owned_;  ///< The text, when read rather than mapped (in huge pages, core::allocateHugePageBlock).
+    int fd_;        ///< The mapped file, open for copy(); -1 when read.
 };
 
 }  // namespace bumpview::parser

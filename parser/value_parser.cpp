@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <type_traits>
 
@@ -560,6 +561,11 @@ bool ValueParser::readMulti(std::vector<T>& out) {
     }
 }
 
+// How far past a chunk's nominal start its first separator may lie.
+constexpr std::size_t kBoundarySearchBytes = 4096;
+// How much of a mapped text the check for a small value reads in place.
+constexpr std::size_t kInPlaceSearchBytes = std::size_t{64} << 10;
+
 // Two passes over the rest of a big value, both on every thread. The first takes chunks of the
 // text in turn, each starting at a separator, and counts the numbers in each up to the first
 // ']'. With the counts known, the field gets its final size at once and the second pass takes
@@ -569,29 +575,65 @@ bool ValueParser::readMulti(std::vector<T>& out) {
 // serial reader rejects, no ']') leaves `out` as it was and returns nullptr: the serial loop
 // goes on and reports exactly what it always did. Returns the ']' otherwise. In the XML syntax
 // the value ends with the text (an attribute) instead of at a ']', and that end is returned.
+// The text of a mapped file is copied chunk by chunk into a buffer per thread (each pass copies
+// it once), so these passes never touch the mapping.
+
 template <class T>
 const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& out) {
     using Number = typename Numbers<T>::Number;
     constexpr std::size_t kCount = Numbers<T>::kCount;
     static_assert(sizeof(T) == kCount * sizeof(Number) && std::is_trivially_copyable_v<T>);
     const auto left = static_cast<std::size_t>(lexer_.end() - here);
-    // Small values (most of them) end within two pieces: one memchr (classic) or the attribute's
-    // length (XML, where the value ends with the text), no thread.
     const bool xml = syntax_ == ValueSyntax::Xml;
-    const std::size_t near = std::min(left, 2 * minPieceBytes_);
-    if (threads_ < 2 || (xml ? left < 2 * minPieceBytes_ : std::memchr(here, ']', near) != nullptr)) return nullptr;
+    if (threads_ < 2 || (xml && left < 2 * minPieceBytes_)) return nullptr;
+    const std::size_t chunks = (left + minPieceBytes_ - 1) / minPieceBytes_;
+    const std::size_t search = std::min(minPieceBytes_, kBoundarySearchBytes);
+    const char* const textEnd = lexer_.end();
+    // A mapped file's text is copied with pread into a window per thread rather than read
+    // through the mapping (MappedFile::copy): the text of [from, to), in place or copied; nullptr
+    // when the copy fails. A window holds at most minPieceBytes_ + search + 1 bytes.
+    const bool copies = lexer_.textIsMapped();
+    const std::size_t windowBytes = minPieceBytes_ + search + 1;
+    const std::size_t threads = std::min(threads_, chunks);
+    if (windowBytes_ != windowBytes) windows_.clear();
+    windowBytes_ = windowBytes;
+    windows_.resize(std::max(windows_.size(), threads));
+    const auto window = [&](std::size_t thread, const char* from, const char* to) -> const char* {
+        if (!copies) return from;
+        if (windows_[thread] == nullptr) windows_[thread].reset(new char[windowBytes]);
+        return lexer_.copyText(from, static_cast<std::size_t>(to - from), windows_[thread].get()) ? windows_[thread].get()
+                                                                                                 : nullptr;
+    };
+    // Small values (most of them) end within two pieces: one memchr (classic; for a mapped
+    // text, in place over the pages the serial reader then reads, and beyond them through a
+    // window) or the attribute's length (XML, where the value ends with the text), no thread.
+    if (!xml) {
+        const std::size_t near = std::min(left, 2 * minPieceBytes_);
+        const std::size_t inPlace = copies ? std::min(near, kInPlaceSearchBytes) : near;
+        if (std::memchr(here, ']', inPlace) != nullptr) return nullptr;
+        for (std::size_t done = inPlace; done < near; done += windowBytes) {
+            const std::size_t n = std::min(windowBytes, near - done);
+            const char* view = window(0, here + done, here + done + n);
+            if (view == nullptr || std::memchr(view, ']', n) != nullptr) return nullptr;
+        }
+    }
 
-    // Pass 1. Chunk c starts at the first separator in the minPieceBytes_ bytes from
+    // Pass 1. Chunk c starts at the first separator in the `search` bytes from
     // here + c * minPieceBytes_, or at the end of the text (a longer run without one is no list
     // of numbers).
-    const std::size_t chunks = (left + minPieceBytes_ - 1) / minPieceBytes_;
-    const auto chunkBegin = [&](std::size_t chunk) -> const char* {
-        if (chunk == 0) return here;
-        if (chunk >= chunks) return lexer_.end();
-        const char* p = here + chunk * minPieceBytes_;
-        const char* limit = std::min(p + minPieceBytes_, lexer_.end());
-        while (p < limit && !character::is(*p, character::kSpace)) ++p;
-        return p < limit || limit == lexer_.end() ? p : nullptr;
+    const auto nominal = [&](std::size_t chunk) {
+        return chunk >= chunks ? textEnd : here + chunk * minPieceBytes_;
+    };
+    const auto ahead = [&](const char* p, std::size_t n) { return p + std::min(n, static_cast<std::size_t>(textEnd - p)); };
+    // The first separator at or after `p` within `search` bytes, found in `view`, which holds the
+    // text from `from` on; the text's end when `p` is; else nullptr.
+    const auto boundary = [&](const char* p, const char* view, const char* from) -> const char* {
+        if (p == textEnd) return p;
+        const char* limit = ahead(p, search);
+        const char* q = view + (p - from);
+        const char* viewLimit = view + (limit - from);
+        while (q < viewLimit && !character::is(*q, character::kSpace)) ++q;
+        return q < viewLimit || limit == textEnd ? from + (q - view) : nullptr;
     };
     constexpr std::size_t kNone = static_cast<std::size_t>(-1);
     std::atomic<std::size_t> nextChunk{0};
@@ -599,21 +641,27 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
     std::vector<std::size_t> counts(chunks, 0);
     std::vector<const char*> begins(chunks + 1, nullptr);
     std::vector<const char*> brackets(chunks, nullptr);
-    const std::size_t threads = std::min(threads_, chunks);
-    core::parallelRanges(threads, threads, [&](std::size_t, std::size_t, std::size_t) {
+    core::parallelRanges(threads, threads, [&](std::size_t thread, std::size_t, std::size_t) {
         // Chunks are handed out in order and a thread stops only at chunks after a known last
         // one, so every chunk before the last is counted by the time the threads are joined.
         for (std::size_t chunk = nextChunk++; chunk < chunks && chunk < lastChunk.load(); chunk = nextChunk++) {
-            const char* begin = chunkBegin(chunk);
-            const char* end = chunkBegin(chunk + 1);
+            // From one byte before the chunk (countTokens reads it) to the next one's boundary search.
+            const char* from = nominal(chunk) - 1;
+            const char* to = ahead(nominal(chunk + 1), search);
+            const char* view = window(thread, from, to);
+            const char* begin = view == nullptr ? nullptr : chunk == 0 ? here : boundary(nominal(chunk), view, from);
+            const char* end = view == nullptr ? nullptr : boundary(nominal(chunk + 1), view, from);
             if (begin != nullptr && end != nullptr) {
+                const char* viewBegin = view + (begin - from);
+                const auto viewBytes = static_cast<std::size_t>(end - begin);
                 // XML: the text's end closes the value (a ']' in it is a token the readers refuse).
                 const auto* bracket =
-                    xml ? (chunk + 1 == chunks ? end : nullptr)
-                        : static_cast<const char*>(std::memchr(begin, ']', static_cast<std::size_t>(end - begin)));
-                brackets[chunk] = bracket;
+                    xml ? (chunk + 1 == chunks ? viewBegin + viewBytes : nullptr)
+                        : static_cast<const char*>(std::memchr(viewBegin, ']', viewBytes));
+                brackets[chunk] = bracket != nullptr ? from + (bracket - view) : nullptr;
                 begins[chunk] = begin;
-                counts[chunk] = countTokens(begin, static_cast<std::size_t>((bracket != nullptr ? bracket : end) - begin));
+                counts[chunk] = countTokens(viewBegin, bracket != nullptr ? static_cast<std::size_t>(bracket - viewBegin)
+                                                                          : viewBytes);
                 if (bracket == nullptr) continue;
             }
             std::size_t known = lastChunk.load();
@@ -633,7 +681,7 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
     // Pass 2: the threads take the chunks in turn again (a thread that the machine's load holds
     // back delays the value by one chunk, not by a fixed share) and write each from its first
     // number's place on.
-    const std::size_t readers = std::min(threads_, last + 1);
+    const std::size_t readers = std::min(threads, last + 1);
     const std::size_t kept = out.size();
     out.reserve(kept + numbers / kCount);
     core::adviseHugePages(out.data(), out.capacity() * sizeof(T));
@@ -642,17 +690,19 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
     auto* bytes = reinterpret_cast<unsigned char*>(out.data() + kept);
     std::atomic<std::size_t> nextToRead{0};
     std::atomic<bool> failed{false};
-    // The text before the first chunk not yet read is given back in steps of kReleaseStep, as
-    // the serial cursor does (one madvise per chunk cost a tenth of the load).
+    // Mapped text read in place is given back, up to the first chunk not yet read, in steps of
+    // kReleaseStep, as the serial cursor does (one madvise per chunk cost a tenth of the load).
     std::vector<char> read(last + 1, 0);
     std::size_t unread = 0;
     const char* released = here;
     std::mutex releasing;
-    core::parallelRanges(readers, readers, [&](std::size_t, std::size_t, std::size_t) {
+    core::parallelRanges(readers, readers, [&](std::size_t thread, std::size_t, std::size_t) {
         for (std::size_t chunk = nextToRead++; chunk <= last && !failed.load(); chunk = nextToRead++) {
-            if (!readNumbersInto<Number>(begins[chunk], begins[chunk + 1], counts[chunk],
-                                         bytes + firstIndex[chunk] * sizeof(Number)))
+            const char* view = window(thread, begins[chunk], begins[chunk + 1]);
+            if (view == nullptr || !readNumbersInto<Number>(view, view + (begins[chunk + 1] - begins[chunk]), counts[chunk],
+                                                            bytes + firstIndex[chunk] * sizeof(Number)))
                 failed = true;
+            if (copies) continue;
             const std::lock_guard lock{releasing};
             read[chunk] = 1;
             while (unread <= last && read[unread] != 0) ++unread;

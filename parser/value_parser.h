@@ -2,7 +2,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string_view>
+#include <vector>
 
 #include "core/diagnostics.h"
 #include "nodes/field_types.h"
@@ -70,6 +72,9 @@ private:
     std::size_t minPieceBytes_ = 1;
     std::size_t threads_ = 1;
     std::size_t parallelValues_ = 0;
+    /// readRestInParallel's copies of a mapped text, one per thread, kept from value to value.
+    std::vector<std::unique_ptr<char[]>> windows_;
+    std::size_t windowBytes_ = 0;
 };
 
 }  // namespace bumpview::parser

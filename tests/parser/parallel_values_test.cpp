@@ -3,13 +3,19 @@
 // exactly the serial result: the same value bits, the same diagnostics and the same position
 // after the value.
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include "parser/lexer.h"
+#include "parser/mapped_file.h"
 #include "parser/value_parser.h"
 #include "tests/parser/parser_test_util.h"
 
@@ -31,15 +37,29 @@ struct Parsed {
 };
 
 // Classic text is followed by another token (the value must end at its ']'); an XML attribute
-// value is the whole text.
-Parsed parse(const std::string& text, FieldType type, std::size_t threads, ValueSyntax syntax = ValueSyntax::Classic) {
+// value is the whole text. `mapped`: a classic text is written to a file and read from its
+// mapping, as a file over MappedFile::kMaxReadBytes is (its pieces are copied, not read in place).
+Parsed parse(const std::string& text, FieldType type, std::size_t threads, ValueSyntax syntax = ValueSyntax::Classic,
+             bool mapped = false, std::size_t pieceBytes = kPieceBytes) {
     core::SourceManager sources;
-    const std::uint32_t id = sources.add("<in>", syntax == ValueSyntax::Xml ? text : text + " next");
+    const std::string whole = syntax == ValueSyntax::Xml ? text : text + " next";
+    std::shared_ptr<MappedFile> mapping;
+    if (mapped) {
+        const std::filesystem::path path =
+            std::filesystem::temp_directory_path() / ("bumpview-mapped-value-" + std::to_string(::getpid()) + ".wrl");
+        std::ofstream{path, std::ios::binary} << whole;
+        mapping = MappedFile::open(path.string(), threads, 0);
+        std::filesystem::remove(path);  // the mapping keeps the file
+        EXPECT_TRUE(mapping != nullptr && mapping->mapped());
+        if (mapping == nullptr) return {};
+    }
+    const std::uint32_t id = mapped ? sources.add("<in>", mapping->text(), mapping) : sources.add("<in>", whole);
     core::DiagnosticList sink;
     Lexer lexer{sources.file(id).text(), id};
+    if (mapped) lexer.setMapping(mapping.get());
     if (syntax == ValueSyntax::Xml) lexer.setCommentsAllowed(false);
     ValueParser parser{lexer, sink, syntax};
-    parser.setParallel(kPieceBytes, threads);
+    parser.setParallel(pieceBytes, threads);
     Parsed parsed;
     parsed.ok = parser.parse(type, "f", parsed.value);
     for (const core::Diagnostic& d : sink.all()) parsed.diagnostics += core::formatDiagnostic(d, sources) + "\n";
@@ -56,7 +76,8 @@ bool sameBits(const FieldValue& a, const FieldValue& b) {
            (x->empty() || std::memcmp(x->data(), y->data(), x->size() * sizeof(T)) == 0);
 }
 
-// Compares the parse on `threads` threads with the serial one; returns the parallel result.
+// Compares the parse on `threads` threads with the serial one (of a classic text, also the
+// parse of its mapped file); returns the parallel result, which the mapped one equals.
 template <class T>
 Parsed expectSameAsSerial(const std::string& text, FieldType type, std::size_t threads,
                           ValueSyntax syntax = ValueSyntax::Classic) {
@@ -68,6 +89,17 @@ Parsed expectSameAsSerial(const std::string& text, FieldType type, std::size_t t
     EXPECT_EQ(parallel.endOffset, serial.endOffset);
     if (serial.ok) {
         EXPECT_TRUE(sameBits<T>(parallel.value, serial.value));
+    }
+    if (syntax == ValueSyntax::Classic) {
+        SCOPED_TRACE("mapped");
+        const Parsed mapped = parse(text, type, threads, syntax, true);
+        EXPECT_EQ(mapped.parallelValues, parallel.parallelValues);
+        EXPECT_EQ(mapped.ok, serial.ok);
+        EXPECT_EQ(mapped.diagnostics, serial.diagnostics);
+        EXPECT_EQ(mapped.endOffset, serial.endOffset);
+        if (serial.ok) {
+            EXPECT_TRUE(sameBits<T>(mapped.value, serial.value));
+        }
     }
     return parallel;
 }
@@ -172,6 +204,28 @@ TEST(ParallelValues, RandomFieldsOfEveryNumericTypeEqualTheSerialParse) {
 
 TEST(ParallelValues, RandomXmlAttributesOfEveryNumericTypeEqualTheSerialParse) {
     expectRandomFieldsParallel(ValueSyntax::Xml, 3);
+}
+
+// With pieces of 48 KiB, whether a value ends within two pieces is checked in place over the
+// first 64 KiB of a mapped text and through a copy beyond: a value that ends there stays serial,
+// a longer one is read in pieces, and both equal the serial parse.
+TEST(ParallelValues, MappedValuesEndingPastTheInPlaceCheckEqualTheSerialParse) {
+    constexpr std::size_t kBigPieceBytes = std::size_t{48} << 10;
+    // 6500 numbers take about 80 KB, 60000 about 740 KB.
+    for (const auto& [count, inPieces] : {std::pair{std::size_t{6500}, 0u}, std::pair{std::size_t{60000}, 1u}}) {
+        SCOPED_TRACE(count);
+        TextMaker maker{11};
+        const std::string text = field(numbers(maker, count, false), maker);
+        ASSERT_GT(text.size(), std::size_t{64} << 10);
+        ASSERT_EQ(text.size() > 2 * kBigPieceBytes, inPieces == 1u) << text.size();
+        const Parsed serial = parse(text, FieldType::MFFloat, 1);
+        const Parsed mapped = parse(text, FieldType::MFFloat, 2, ValueSyntax::Classic, true, kBigPieceBytes);
+        EXPECT_TRUE(serial.ok) << serial.diagnostics;
+        EXPECT_EQ(mapped.parallelValues, inPieces);
+        EXPECT_EQ(mapped.diagnostics, serial.diagnostics);
+        EXPECT_EQ(mapped.endOffset, serial.endOffset);
+        EXPECT_TRUE(sameBits<float>(mapped.value, serial.value));
+    }
 }
 
 TEST(ParallelValues, SmallFieldsStaySerial) {

@@ -156,6 +156,34 @@ TEST(Robustness, BigFileReadInHalvesIsTheWholeText) {
     std::filesystem::remove(path);
 }
 
+// What copy() reads from a mapped file is its text; a range it does not hold is refused, and a
+// file that was read has nothing to copy.
+TEST(Robustness, CopiesOfAMappedFileAreItsText) {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("bumpview-copies-" + std::to_string(::getpid()) + ".bin");
+    std::string bytes(std::size_t{3} << 20, '\0');
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i % 251);
+    std::ofstream{path, std::ios::binary} << bytes;
+    const auto mapped = MappedFile::open(path.string(), 1, 0);
+    ASSERT_NE(mapped, nullptr);
+    ASSERT_TRUE(mapped->mapped());
+    std::string copied(bytes.size(), 'x');
+    for (const auto& [offset, size] : std::vector<std::pair<std::size_t, std::size_t>>{
+             {0, 1}, {0, bytes.size()}, {12345, 1u << 20}, {bytes.size() - 7, 7}, {bytes.size(), 0}}) {
+        SCOPED_TRACE(std::to_string(offset) + "+" + std::to_string(size));
+        ASSERT_TRUE(mapped->copy(offset, size, copied.data()));
+        EXPECT_EQ(std::string_view(copied.data(), size), std::string_view(bytes).substr(offset, size));
+    }
+    EXPECT_FALSE(mapped->copy(bytes.size() - 7, 8, copied.data()));
+    EXPECT_FALSE(mapped->copy(bytes.size() + 1, 0, copied.data()));
+    EXPECT_FALSE(mapped->copy(1, std::size_t(-1), copied.data()));
+    const auto read = MappedFile::open(path.string());
+    ASSERT_NE(read, nullptr);
+    EXPECT_FALSE(read->mapped());
+    EXPECT_FALSE(read->copy(0, 1, copied.data()));
+    std::filesystem::remove(path);
+}
+
 TEST(Robustness, SelfIncludingInlineStopsWithAWarning) {
     const std::string path = BUMPVIEW_SOURCE_DIR "/tests/data/self_inline.wrl";
     const auto loaded = loadPath(path);
