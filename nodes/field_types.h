@@ -30,8 +30,8 @@ enum class FieldType : std::uint8_t {
 };
 inline constexpr int kFieldTypeCount = 42;
 
-/// A value kept on the heap so that FieldValue stays small (48 bytes, was 136): the large, rarely
-/// used SF alternatives (matrices, SFImage) are stored boxed. Copies are deep. A moved-from
+/// A value kept on the heap so that FieldValue stays small (40 bytes, was 136): the large, rarely
+/// used alternatives (matrices, SFImage, and MFBool, a 40-byte vector<bool>) are stored boxed. Copies are deep. A moved-from
 /// box holds nothing and may only be assigned to or destroyed.
 template <class T>
 class Boxed {
@@ -135,6 +135,7 @@ template <class T>
 struct FieldStorage {
     using type = T;
 };
+template <> struct FieldStorage<MFBool> { using type = Boxed<MFBool>; };
 template <> struct FieldStorage<SFImage> { using type = Boxed<SFImage>; };
 template <> struct FieldStorage<SFMatrix3f> { using type = Boxed<SFMatrix3f>; };
 template <> struct FieldStorage<SFMatrix4f> { using type = Boxed<SFMatrix4f>; };
@@ -146,14 +147,14 @@ using FieldStorageOf = typename FieldStorage<T>::type;
 /// A field's value. index() equals the FieldType enumerator. Read it with fieldIf<SFMatrix4f>(v)
 /// (which unboxes), or std::get_if on the storage type.
 using FieldValue = std::variant<
-    SFBool, MFBool, SFInt32, MFInt32, SFFloat, MFFloat, SFDouble, MFDouble, SFTime, MFTime,
+    SFBool, FieldStorageOf<MFBool>, SFInt32, MFInt32, SFFloat, MFFloat, SFDouble, MFDouble, SFTime, MFTime,
     SFString, MFString, SFVec2f, MFVec2f, SFVec3f, MFVec3f, SFVec4f, MFVec4f,
     SFVec2d, MFVec2d, SFVec3d, MFVec3d, SFVec4d, MFVec4d, SFRotation, MFRotation,
     SFColor, MFColor, SFColorRGBA, MFColorRGBA, FieldStorageOf<SFImage>, MFImage, SFNode, MFNode,
     FieldStorageOf<SFMatrix3f>, MFMatrix3f, FieldStorageOf<SFMatrix4f>, MFMatrix4f, FieldStorageOf<SFMatrix3d>,
     MFMatrix3d, FieldStorageOf<SFMatrix4d>, MFMatrix4d>;
 static_assert(std::variant_size_v<FieldValue> == kFieldTypeCount);
-static_assert(sizeof(FieldValue) <= 48, "box the large alternatives so nodes stay small (MFBool, a 40-byte vector<bool>, is the largest)");
+static_assert(sizeof(FieldValue) <= 40, "box the large alternatives so nodes stay small (strings, MFNode and SFVec4d are the largest, 32 bytes)");
 
 /// The value as a T (unboxed), or nullptr when the value holds another type.
 template <class T>

@@ -364,8 +364,8 @@ std::string formatFieldValue(const FieldValue& value, nodes::Encoding encoding, 
             using T = std::decay_t<decltype(v)>;
             if constexpr (std::is_same_v<T, nodes::SFNode> || std::is_same_v<T, nodes::MFNode>) {
                 return;
-            } else if constexpr (std::is_same_v<T, nodes::MFBool>) {
-                writeMulti(out, std::vector<bool>(v.begin(), v.end()), encoding, indent);
+            } else if constexpr (std::is_same_v<T, nodes::FieldStorageOf<nodes::MFBool>>) {
+                writeMulti(out, v.get(), encoding, indent);
             } else if constexpr (IsVector<T>::value) {
                 writeMulti(out, v, encoding, indent);
             } else {

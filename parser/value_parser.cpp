@@ -723,7 +723,9 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
 template <std::size_t I>
 bool ValueParser::parseAlternative(FieldValue& out) {
     if constexpr (I % 2 == 1) {
-        return readMulti(out.emplace<I>());
+        auto& stored = out.emplace<I>();
+        if constexpr (requires { stored.get(); }) return readMulti(stored.get());
+        else return readMulti(stored);
     } else {
         auto& stored = out.emplace<I>();
         if constexpr (requires { stored.get(); }) return readValue(stored.get());
