@@ -90,5 +90,27 @@ TEST(RoundTrip, ConversionKeepsTheBumpMappingFields) {
     }
 }
 
+// MFBool is stored boxed (nodes/field_types.h): it reads and writes like any other MF value.
+TEST(RoundTrip, MFBoolValuesSurviveEveryEncoding) {
+    const std::string world = "#X3D V3.3 utf8\nPROFILE Full\nBooleanSequencer { key [ 0 0.5 1 ] keyValue [ TRUE FALSE TRUE ] }\n";
+    core::SourceManager sources;
+    core::DiagnosticList diagnostics;
+    const auto scene = loadString(world, "<in>", sources, diagnostics);
+    ASSERT_EQ(diagnosticsOf(diagnostics, sources, false), "");
+    ASSERT_EQ(scene->roots().size(), 1u);
+    EXPECT_EQ(scene->roots()[0]->get<nodes::MFBool>("keyValue"), (nodes::MFBool{true, false, true}));
+    for (nodes::Encoding encoding : {nodes::Encoding::Vrml2, nodes::Encoding::X3dClassic, nodes::Encoding::X3dXml}) {
+        SCOPED_TRACE(encodingName(encoding));
+        const std::string text = writeScene(*scene, encoding);
+        core::SourceManager again;
+        core::DiagnosticList againDiagnostics;
+        const auto reread = loadString(text, encoding == nodes::Encoding::X3dXml ? "<in>.x3d" : "<in>.wrl", again,
+                                       againDiagnostics);
+        ASSERT_EQ(diagnosticsOf(againDiagnostics, again, false), "") << text;
+        ASSERT_EQ(reread->roots().size(), 1u) << text;
+        EXPECT_EQ(reread->roots()[0]->get<nodes::MFBool>("keyValue"), (nodes::MFBool{true, false, true})) << text;
+    }
+}
+
 }  // namespace
 }  // namespace bumpview::parser
