@@ -1,6 +1,7 @@
 #include "nodes/field_types.h"
 
 #include <array>
+#include <cstring>
 
 namespace bumpview::nodes {
 
@@ -43,24 +44,24 @@ std::string_view accessTypeName(AccessType access) {
 }
 
 bool accessTypeFromName(std::string_view name, AccessType& out) {
-    // The eight spellings have eight different lengths, so one comparison decides: the parser
-    // asks this of every field name it reads.
-    std::string_view spelling;
-    AccessType access{};
+    // The eight spellings have eight different lengths, so one comparison of a known length
+    // decides (inlined, not a memcmp call): the parser asks this of every field name it reads.
+    const auto is = [&]<std::size_t N>(const char (&spelling)[N], AccessType access) {
+        if (std::memcmp(name.data(), spelling, N - 1) != 0) return false;
+        out = access;
+        return true;
+    };
     switch (name.size()) {
-        case 14: spelling = "initializeOnly", access = AccessType::InitializeOnly; break;
-        case 5: spelling = "field", access = AccessType::InitializeOnly; break;
-        case 9: spelling = "inputOnly", access = AccessType::InputOnly; break;
-        case 7: spelling = "eventIn", access = AccessType::InputOnly; break;
-        case 10: spelling = "outputOnly", access = AccessType::OutputOnly; break;
-        case 8: spelling = "eventOut", access = AccessType::OutputOnly; break;
-        case 11: spelling = "inputOutput", access = AccessType::InputOutput; break;
-        case 12: spelling = "exposedField", access = AccessType::InputOutput; break;
+        case 14: return is("initializeOnly", AccessType::InitializeOnly);
+        case 5: return is("field", AccessType::InitializeOnly);
+        case 9: return is("inputOnly", AccessType::InputOnly);
+        case 7: return is("eventIn", AccessType::InputOnly);
+        case 10: return is("outputOnly", AccessType::OutputOnly);
+        case 8: return is("eventOut", AccessType::OutputOnly);
+        case 11: return is("inputOutput", AccessType::InputOutput);
+        case 12: return is("exposedField", AccessType::InputOutput);
         default: return false;
     }
-    if (name != spelling) return false;
-    out = access;
-    return true;
 }
 
 }  // namespace bumpview::nodes

@@ -34,6 +34,28 @@ TEST(NameIndex, FindsEveryInsertedNameAfterGrowing) {
     EXPECT_EQ(index.find("aaaaaaaaA"), nullptr);
 }
 
+// Names up to 16 bytes are compared as their length and first and last 8 bytes: every byte
+// counts, at every length, including a NUL.
+TEST(NameIndex, NamesDifferingInAnyOneByteAreTold) {
+    for (std::size_t length = 1; length <= 24; ++length) {
+        SCOPED_TRACE(length);
+        std::string base;
+        for (std::size_t i = 0; i < length; ++i) base += static_cast<char>('a' + i % 26);
+        NameIndex<int> index;
+        index.insert(base, 1);
+        ASSERT_NE(index.find(base), nullptr);
+        for (std::size_t at = 0; at < length; ++at) {
+            for (const char c : {'Z', '\0'}) {
+                std::string other = base;
+                other[at] = c;
+                EXPECT_EQ(index.find(other), nullptr) << at;
+            }
+        }
+        EXPECT_EQ(index.find(base.substr(0, length - 1)), nullptr);
+        EXPECT_EQ(index.find(base + '\0'), nullptr);
+    }
+}
+
 TEST(NameIndex, EmptyAndClearedFindNothing) {
     NameIndex<int> index;
     EXPECT_EQ(index.find("translation"), nullptr);
