@@ -10,17 +10,6 @@ std::string_view Lexer::identifier() {
     return {start, static_cast<std::size_t>(pos_ - start)};
 }
 
-bool Lexer::keyword(std::string_view word) {
-    skipSpace();
-    // Compared in place: the word must match and the identifier must end right after it.
-    const auto left = static_cast<std::size_t>(end_ - pos_);
-    if (word.empty() || left < word.size() || !character::is(*pos_, character::kIdFirst) ||
-        std::string_view{pos_, word.size()} != word || (left > word.size() && character::is(pos_[word.size()], character::kIdRest)))
-        return false;
-    pos_ += word.size();
-    return true;
-}
-
 bool Lexer::quotedString(std::string& out, core::DiagnosticSink& sink) {
     skipSpace();
     const char* start = pos_;

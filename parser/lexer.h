@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -83,8 +85,20 @@ public:
     }
     /// Reads an identifier (ISO/IEC 19776-2 §5.3 Id); empty when the next token is not one.
     std::string_view identifier();
-    /// True when the next token is exactly the keyword (consumes it then).
-    bool keyword(std::string_view word);
+    /// True when the next token is exactly the keyword (consumes it then). Compared in place at
+    /// the literal's length: the word must match and the identifier must end right after it.
+    template <std::size_t N>
+    bool keyword(const char (&word)[N]) {
+        static_assert(N > 1, "parser::Lexer::keyword(): an empty keyword");
+        constexpr std::size_t kSize = N - 1;
+        skipSpace();
+        const auto left = static_cast<std::size_t>(end_ - pos_);
+        if (left < kSize || !character::is(*pos_, character::kIdFirst) || std::memcmp(pos_, word, kSize) != 0 ||
+            (left > kSize && character::is(pos_[kSize], character::kIdRest)))
+            return false;
+        pos_ += kSize;
+        return true;
+    }
     /// Reads a quoted string with `\"` and `\\` escapes into `out`. Expects: peek() == '"'.
     /// Returns false after reporting an unterminated string (the lexer is then at the end).
     bool quotedString(std::string& out, core::DiagnosticSink& sink);
