@@ -11,9 +11,10 @@ namespace bumpview::parser {
 
 /// The bytes of a regular file, read-only. Files up to kMaxReadBytes are read into memory, so
 /// the text is a snapshot that another program truncating or rewriting the file cannot change;
-/// larger ones are mapped (the parser reads the page cache in place, and parsed pages stop being
-/// resident). A mapped file truncated by another program while it is loaded raises SIGBUS on
-/// the next read of the lost pages (spec/limits.md, "files read"). Internal to the parser module.
+/// larger ones are mapped (the parser reads the page cache in place, except for big numeric
+/// fields, which it copies out with copy(); parsed pages stop being resident). A mapped file
+/// truncated by another program while it is loaded raises SIGBUS on the next read of the lost
+/// pages (spec/limits.md, "files read"). Internal to the parser module.
 class MappedFile {
 public:
     /// Files at most this large are read, not mapped.
