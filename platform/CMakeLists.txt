@@ -21,7 +21,7 @@ if(BUMPVIEW_WITH_OSMESA)
   target_include_directories(bumpview_osmesa PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_compile_definitions(bumpview_osmesa PRIVATE
     BUMPVIEW_OSMESA_LIBRARY_PATH="${osmesa_file}" BUMPVIEW_OSMESA_LIBRARY_NAME="${osmesa_name}")
-  target_link_libraries(bumpview_osmesa PRIVATE ${CMAKE_DL_LIBS} bumpview::warnings)
+  target_link_libraries(bumpview_osmesa PRIVATE bumpview::core ${CMAKE_DL_LIBS} bumpview::warnings)
 endif()
 
 if(BUMPVIEW_WITH_GLFW)

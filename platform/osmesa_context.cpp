@@ -1,11 +1,13 @@
 #include "platform/osmesa_context.h"
 
 #include <cstdint>
-#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
+
+#include "core/shared_library.h"
 
 namespace bumpview::platform {
 
@@ -23,32 +25,25 @@ struct OsMesa {
 };
 
 template <class F>
-bool resolve(void* handle, const char* path, const char* name, F& out, std::string& reason) {
+bool resolve(void* handle, const std::string& path, const char* name, F& out, std::string& reason) {
     out = reinterpret_cast<F>(::dlsym(handle, name));
-    if (out == nullptr) reason = std::string{path} + " has no " + name;
+    if (out == nullptr) reason = path + " has no " + name;
     return out != nullptr;
 }
 
-// $BUMPVIEW_OSMESA_LIBRARY when set (then only there), else the library this build was
-// configured with, else its file name on the dynamic loader's search path (a moved install).
-// The handle stays open for the life of the process.
+// $BUMPVIEW_OSMESA_LIBRARY when set, else the library this build was configured with, else its
+// file name on the dynamic loader's search path (core::openLibrary).
 OsMesa load() {
     OsMesa api;
-    const char* chosen = std::getenv("BUMPVIEW_OSMESA_LIBRARY");
-    const bool named = chosen != nullptr && *chosen != '\0';
-    const char* path = named ? chosen : BUMPVIEW_OSMESA_LIBRARY_PATH;
-    void* handle = ::dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr && !named) {
-        path = BUMPVIEW_OSMESA_LIBRARY_NAME;
-        handle = ::dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    }
+    const core::OpenedLibrary library =
+        core::openLibrary("BUMPVIEW_OSMESA_LIBRARY", BUMPVIEW_OSMESA_LIBRARY_PATH, BUMPVIEW_OSMESA_LIBRARY_NAME);
+    void* const handle = library.handle;
     if (handle == nullptr) {
-        const char* error = ::dlerror();
-        api.reason = error != nullptr ? error : "dlopen failed";
-    } else if (resolve(handle, path, "OSMesaCreateContextAttribs", api.createContextAttribs, api.reason) &&
-               resolve(handle, path, "OSMesaDestroyContext", api.destroyContext, api.reason) &&
-               resolve(handle, path, "OSMesaMakeCurrent", api.makeCurrent, api.reason) &&
-               resolve(handle, path, "OSMesaGetProcAddress", api.getProcAddress, api.reason)) {
+        api.reason = library.reason;
+    } else if (resolve(handle, library.path, "OSMesaCreateContextAttribs", api.createContextAttribs, api.reason) &&
+               resolve(handle, library.path, "OSMesaDestroyContext", api.destroyContext, api.reason) &&
+               resolve(handle, library.path, "OSMesaMakeCurrent", api.makeCurrent, api.reason) &&
+               resolve(handle, library.path, "OSMesaGetProcAddress", api.getProcAddress, api.reason)) {
         return api;
     }
     OsMesa missing;  // none of its calls, so that nothing is used of a library that lacks one
