@@ -7,10 +7,14 @@
 namespace bumpview::core {
 
 SourceFile::SourceFile(std::string path, std::string text)
-    : path_{std::move(path)}, text_{std::move(text)}, view_{text_} {}
+    : path_{std::move(path)}, text_{std::move(text)}, view_{text_} {
+    BUMPVIEW_ASSERT(view_.size() <= kMaxSourceBytes, "core::SourceFile: text longer than kMaxSourceBytes");
+}
 
 SourceFile::SourceFile(std::string path, std::string_view text, std::shared_ptr<const void> storage)
-    : path_{std::move(path)}, view_{text}, storage_{std::move(storage)} {}
+    : path_{std::move(path)}, view_{text}, storage_{std::move(storage)} {
+    BUMPVIEW_ASSERT(view_.size() <= kMaxSourceBytes, "core::SourceFile: text longer than kMaxSourceBytes");
+}
 
 LineColumn SourceFile::lineColumn(std::uint32_t offset) const {
     BUMPVIEW_ASSERT(offset <= view_.size(), "core::SourceFile::lineColumn(): offset past the end");

@@ -16,6 +16,10 @@ struct SourceLoc {
     bool valid() const { return file != 0; }
 };
 
+/// The longest text a SourceFile holds: every offset in it, and its end, fit SourceLoc::offset.
+/// Loaders refuse longer files (spec/limits.md, "file size").
+inline constexpr std::uint64_t kMaxSourceBytes = 0xffffffffu;
+
 /// 1-based line and column; the column counts bytes, as compilers do.
 struct LineColumn {
     std::uint32_t line = 0;
@@ -47,7 +51,7 @@ private:
 class SourceManager {
 public:
     SourceManager();
-    /// Returns the new file's id (never 0).
+    /// Returns the new file's id (never 0). Expects: text no longer than kMaxSourceBytes.
     std::uint32_t add(std::string path, std::string text);
     /// Same, for text kept alive by `storage` (see SourceFile).
     std::uint32_t add(std::string path, std::string_view text, std::shared_ptr<const void> storage);

@@ -60,6 +60,7 @@ bool NodeType::fitsInto(std::string_view allowedTypes) const {
 
 const FieldSpec& NodeType::addField(FieldSpec spec) {
     BUMPVIEW_ASSERT(byName_.find(spec.name) == nullptr, "nodes::NodeType::addField(): duplicate field");
+    BUMPVIEW_ASSERT(fields_.size() < kMaxFields, "nodes::NodeType::addField(): more than kMaxFields fields");
     spec.index = static_cast<std::uint16_t>(fields_.size());
     const FieldSpec* before = fields_.data();
     fields_.push_back(std::move(spec));

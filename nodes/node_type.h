@@ -56,8 +56,11 @@ public:
     /// (a FieldSpec::allowedTypes list; empty accepts everything).
     bool fitsInto(std::string_view allowedTypes) const;
 
+    /// The most fields a type holds: FieldSpec::index is 16-bit (a PROTO interface that declares
+    /// more is cut there, spec/limits.md).
+    static constexpr std::size_t kMaxFields = 0xffff;
     /// Adds a field; its index is set here. Used by the registry and for PROTO interfaces.
-    /// Expects: no field of that name yet.
+    /// Expects: no field of that name yet, fewer than kMaxFields fields.
     const FieldSpec& addField(FieldSpec spec);
 
 private:

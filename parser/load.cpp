@@ -69,14 +69,22 @@ std::uint32_t addSource(LoadContext& context, const std::string& path, std::stri
                         const std::shared_ptr<MappedFile>& mapping, bool& ok) {
     ok = true;
     if (!isGzip(bytes)) {
+        if (bytes.size() > core::kMaxSourceBytes) {
+            // Offsets past 4 GiB would wrap: the wrong lines in messages, or parts cut in the wrong places.
+            const std::uint32_t id = context.sources.add(path, "");
+            context.sink.error({id, 0}, "file size of " + std::to_string(bytes.size()) + " bytes exceeds the limit of " +
+                                            std::to_string(core::kMaxSourceBytes) + " bytes; nothing of it is parsed");
+            ok = false;
+            return id;
+        }
         if (mapping == nullptr) return context.sources.add(path, std::string{bytes});
         const std::uint32_t id = context.sources.add(path, bytes, mapping);
         context.mappings.emplace(id, mapping.get());
         return id;
     }
     std::string text;
-    const std::string error =
-        gunzip(bytes, text, context.options.maxDecompressedBytes, context.options.maxDecompressionRatio);
+    const std::string error = gunzip(bytes, text, std::min(context.options.maxDecompressedBytes, core::kMaxSourceBytes),
+                                     context.options.maxDecompressionRatio);
     if (mapping != nullptr) mapping->releaseBefore(bytes.size());  // only the inflated text is read from here on
     const std::uint32_t id = context.sources.add(path, std::move(text));
     if (!error.empty()) {

@@ -18,7 +18,7 @@ struct LoadOptions {
     std::uint32_t maxNestingDepth = 1000;            ///< Nested nodes/fields before a depth-limit error.
     std::uint32_t maxInlineDepth = 32;               ///< Nested Inline files.
     std::uint64_t maxProtoExpansionNodes = 4000000;  ///< Nodes created by PROTO expansion, per load.
-    std::uint64_t maxDecompressedBytes = 2ull << 30; ///< gzip output limit.
+    std::uint64_t maxDecompressedBytes = 2ull << 30; ///< gzip output limit (never above core::kMaxSourceBytes).
     std::uint32_t maxDecompressionRatio = 250;       ///< gzip output/input ratio limit (deflate reaches 1032:1 at most).
     /// Big numeric MF values (classic fields, X3D XML attributes) are parsed in pieces of at least
     /// this many bytes on several threads (spec/limits.md, "Big numeric values"): values under 2

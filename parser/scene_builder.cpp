@@ -245,6 +245,14 @@ void SceneBuilder::endField() {
                                                 quote(frame.proto->name));
         return;
     }
+    if (type.fields().size() == NodeType::kMaxFields) {
+        if (!frame.interfaceFull)
+            context_.sink.error(frame.fieldLoc, "PROTO " + quote(frame.proto->name) + " declares more than the limit of " +
+                                                    std::to_string(NodeType::kMaxFields) + " fields; " +
+                                                    quote(spec->name) + " and the fields after it are ignored");
+        frame.interfaceFull = true;
+        return;
+    }
     type.addField(std::move(*spec));
 }
 

@@ -96,6 +96,8 @@ private:
         /// pushes a frame, and few frames declare a field.
         std::unique_ptr<nodes::FieldSpec> pending;
         core::SourceLoc fieldLoc;
+        /// ProtoInterface: NodeType::kMaxFields were declared (reported once, the rest ignored).
+        bool interfaceFull = false;
     };
     struct Scope {
         nodes::ProtoDeclaration* proto = nullptr;  ///< The PROTO whose body this is; nullptr for the file.

@@ -144,6 +144,13 @@ std::pair<std::string, std::string> generate(const std::string& what, std::size_
                     std::to_string(i - 1) + " ] }\n";
         return {".wrl", text};
     }
+    if (what == "proto_fields") {
+        // One PROTO interface field more than a node type holds; the instance sets the last one.
+        text = header + "PROTO P [\n";
+        for (std::size_t i = 0; i < n; ++i) text += "  field SFFloat f" + std::to_string(i) + " 1\n";
+        return {".wrl", text + "] { Group { } }\nP { f" + std::to_string(n - 1) + " 2 }\n"};
+    }
+    if (what == "sparse_gib") return {".wrl", header + "Group { }\n"};  // materialize() extends it to n GiB
     if (what == "gzip_spaces") return {".wrl.gz", parser::test::gzipped(header + std::string(n << 20, ' '))};
     if (what == "gzip_truncated") {
         const std::string whole = parser::test::gzipped(header + "Shape { geometry Box { } }\n");
@@ -201,6 +208,7 @@ protected:
         const auto [extension, text] = generate(what, n);
         const std::filesystem::path path = temp_ / (c.name + extension);
         std::ofstream{path, std::ios::binary} << text;
+        if (what == "sparse_gib") std::filesystem::resize_file(path, std::uintmax_t{n} << 30);  // a hole, no disk
         return path;
     }
 
