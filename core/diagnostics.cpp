@@ -10,6 +10,7 @@ void DiagnosticList::report(Diagnostic diagnostic) {
     if (diagnostic.severity == Severity::Error) {
         ++errorCount_;
         if (errorCount_ == maxErrors_) {
+            stop();
             diagnostics_.push_back(std::move(diagnostic));
             diagnostics_.push_back({Severity::Error, diagnostics_.back().loc,
                                     "too many errors (" + std::to_string(maxErrors_) + "), stopping"});
@@ -25,6 +26,7 @@ void DiagnosticList::clear() {
     diagnostics_.clear();
     errorCount_ = 0;
     warningCount_ = 0;
+    if (maxErrors_ != 0) resume();
 }
 
 const char* severityName(Severity severity) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -24,12 +25,23 @@ class DiagnosticSink {
 public:
     virtual ~DiagnosticSink() = default;
     virtual void report(Diagnostic diagnostic) = 0;
-    /// True once the sink wants no more work (for example after maxErrors errors).
-    virtual bool shouldStop() const { return false; }
+    /// True once the sink wants no more work: after stop() (DiagnosticList calls it after maxErrors
+    /// errors). Producers poll it for every node and statement, so it is a flag, not a virtual call.
+    bool shouldStop() const { return stopped_.load(std::memory_order_relaxed); }
+    /// Asks the producers to stop at their next check (a load checks at every node, field and
+    /// statement). Safe to call from any thread, for example to cancel a load from a user interface.
+    void stop() { stopped_.store(true, std::memory_order_relaxed); }
 
     void error(SourceLoc loc, std::string message) { report({Severity::Error, loc, std::move(message)}); }
     void warning(SourceLoc loc, std::string message) { report({Severity::Warning, loc, std::move(message)}); }
     void note(SourceLoc loc, std::string message) { report({Severity::Note, loc, std::move(message)}); }
+
+protected:
+    /// Takes back stop(), for a sink that starts over.
+    void resume() { stopped_.store(false, std::memory_order_relaxed); }
+
+private:
+    std::atomic<bool> stopped_{false};
 };
 
 /// Collects diagnostics in order. After maxErrors errors it records one final
@@ -37,15 +49,17 @@ public:
 class DiagnosticList final : public DiagnosticSink {
 public:
     static constexpr std::size_t kDefaultMaxErrors = 100;
-    explicit DiagnosticList(std::size_t maxErrors = kDefaultMaxErrors) : maxErrors_{maxErrors} {}
+    explicit DiagnosticList(std::size_t maxErrors = kDefaultMaxErrors) : maxErrors_{maxErrors} {
+        if (maxErrors_ == 0) stop();
+    }
 
     void report(Diagnostic diagnostic) override;
-    bool shouldStop() const override { return errorCount_ >= maxErrors_; }
 
     const std::vector<Diagnostic>& all() const { return diagnostics_; }
     std::size_t errorCount() const { return errorCount_; }
     std::size_t warningCount() const { return warningCount_; }
     bool hasErrors() const { return errorCount_ > 0; }
+    /// Forgets every diagnostic and takes back a stop.
     void clear();
 
 private:

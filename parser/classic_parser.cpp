@@ -1,7 +1,6 @@
 #include "parser/classic_parser.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
 #include <memory>
 #include <system_error>
@@ -32,15 +31,10 @@ bool is(std::string_view word, const char (&keyword)[N]) {
 // (cancel(), from another thread).
 class PartSink final : public core::DiagnosticSink {
 public:
-    void report(core::Diagnostic) override { failed_ = true; }
-    bool shouldStop() const override { return failed_ || cancelled_.load(std::memory_order_relaxed); }
-    void abandon() { failed_ = true; }
-    void cancel() { cancelled_.store(true, std::memory_order_relaxed); }
+    void report(core::Diagnostic) override { stop(); }
+    void abandon() { stop(); }
+    void cancel() { stop(); }
     bool failed() const { return shouldStop(); }
-
-private:
-    bool failed_ = false;
-    std::atomic<bool> cancelled_{false};
 };
 
 class ClassicParser {

@@ -1,5 +1,7 @@
 #include "core/diagnostics.h"
 
+#include <thread>
+
 #include <gtest/gtest.h>
 
 namespace bumpview::core {
@@ -19,6 +21,25 @@ TEST(Diagnostics, StopsAfterMaxErrors) {
     EXPECT_EQ(list.errorCount(), 3u);
     ASSERT_EQ(list.all().size(), 4u);
     EXPECT_EQ(list.all().back().message, "too many errors (3), stopping");
+}
+
+TEST(Diagnostics, StopFromAnotherThreadIsSeenAndClearTakesItBack) {
+    DiagnosticList list;
+    EXPECT_FALSE(list.shouldStop());
+    std::thread{[&list] { list.stop(); }}.join();
+    EXPECT_TRUE(list.shouldStop());
+    EXPECT_TRUE(list.all().empty());
+    list.clear();
+    EXPECT_FALSE(list.shouldStop());
+    for (int i = 0; i < 3; ++i) list.error({}, "bad");
+    EXPECT_FALSE(list.shouldStop());
+}
+
+TEST(Diagnostics, NoErrorsAllowedStopsFromTheStart) {
+    DiagnosticList list{0};
+    EXPECT_TRUE(list.shouldStop());
+    list.clear();
+    EXPECT_TRUE(list.shouldStop());
 }
 
 TEST(Diagnostics, CountsWarningsSeparately) {

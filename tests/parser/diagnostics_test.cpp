@@ -178,5 +178,19 @@ TEST(ClassicParser, StopsAfterMaxErrors) {
     EXPECT_EQ(limited.all().back().message, "too many errors (10), stopping");
 }
 
+TEST(ClassicParser, AStoppedSinkStopsTheLoad) {
+    std::string text = "#VRML V2.0 utf8\n";
+    for (int i = 0; i < 100; ++i) text += "Group { }\n";
+    auto loaded = std::make_unique<Loaded>();
+    core::DiagnosticList stopped;
+    stopped.stop();
+    loaded->scene = loadString(text, "<in>", loaded->sources, stopped);
+    EXPECT_TRUE(loaded->scene->roots().empty());
+    EXPECT_TRUE(stopped.all().empty());
+    stopped.clear();
+    loaded->scene = loadString(text, "<in>", loaded->sources, stopped);
+    EXPECT_EQ(loaded->scene->roots().size(), 100u);
+}
+
 }  // namespace
 }  // namespace bumpview::parser::test
