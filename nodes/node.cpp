@@ -9,40 +9,46 @@
 namespace bumpview::nodes {
 
 Node::Node(const NodeType& type, core::SourceLoc loc, std::pmr::memory_resource* memory)
-    : type_{&type}, loc_{loc}, memory_{memory} {}
+    : type_{&type}, loc_{loc}, memoryOrRare_{reinterpret_cast<std::uintptr_t>(memory)} {
+    BUMPVIEW_ASSERT((memoryOrRare_ & kHasRare) == 0, "nodes::Node: a memory resource at an odd address");
+}
 
 Node::~Node() {
+    std::pmr::memory_resource* const memory = this->memory();
     std::destroy_n(stored_, storedCount_);
-    if (stored_ != nullptr) memory_->deallocate(stored_, storedCapacity_ * sizeof(StoredField), alignof(StoredField));
-    if (rare_ != nullptr) {
-        rare_->~Rare();
-        memory_->deallocate(rare_, sizeof(Rare), alignof(Rare));
+    if (stored_ != nullptr) memory->deallocate(stored_, storedCapacity_ * sizeof(StoredField), alignof(StoredField));
+    if (Rare* const rare = rarePart()) {
+        rare->~Rare();
+        memory->deallocate(rare, sizeof(Rare), alignof(Rare));
     }
 }
 
 Node::Rare& Node::rare() {
-    if (rare_ == nullptr) rare_ = ::new (memory_->allocate(sizeof(Rare), alignof(Rare))) Rare{};
-    return *rare_;
+    if (Rare* const rare = rarePart()) return *rare;
+    std::pmr::memory_resource* const memory = this->memory();
+    Rare* const rare = ::new (memory->allocate(sizeof(Rare), alignof(Rare))) Rare{memory};
+    memoryOrRare_ = reinterpret_cast<std::uintptr_t>(rare) | kHasRare;
+    return *rare;
 }
 
 const std::string& Node::defName() const {
     static const std::string none;
-    return rare_ != nullptr ? rare_->defName : none;
+    return rarePart() != nullptr ? rarePart()->defName : none;
 }
 
 void Node::setDefName(std::string name) {
-    if (name.empty() && rare_ == nullptr) return;
+    if (name.empty() && rarePart() == nullptr) return;
     rare().defName = std::move(name);
 }
 
 void Node::setProto(const ProtoDeclaration* proto) {
-    if (proto == nullptr && rare_ == nullptr) return;
+    if (proto == nullptr && rarePart() == nullptr) return;
     rare().proto = proto;
 }
 
 const MFNode& Node::expansion() const {
     static const MFNode none;
-    return rare_ != nullptr ? rare_->expansion : none;
+    return rarePart() != nullptr ? rarePart()->expansion : none;
 }
 
 void Node::reserveFields(std::size_t count) {
@@ -50,10 +56,11 @@ void Node::reserveFields(std::size_t count) {
 }
 
 void Node::growStored(std::size_t capacity) {
-    auto* grown = static_cast<StoredField*>(memory_->allocate(capacity * sizeof(StoredField), alignof(StoredField)));
+    std::pmr::memory_resource* const memory = this->memory();
+    auto* grown = static_cast<StoredField*>(memory->allocate(capacity * sizeof(StoredField), alignof(StoredField)));
     std::uninitialized_move_n(stored_, storedCount_, grown);
     std::destroy_n(stored_, storedCount_);
-    if (stored_ != nullptr) memory_->deallocate(stored_, storedCapacity_ * sizeof(StoredField), alignof(StoredField));
+    if (stored_ != nullptr) memory->deallocate(stored_, storedCapacity_ * sizeof(StoredField), alignof(StoredField));
     stored_ = grown;
     storedCapacity_ = static_cast<std::uint32_t>(capacity);
 }
@@ -93,7 +100,7 @@ Node::StoredField& Node::storedField(std::size_t index) {
 
 FieldValue Node::defaultCopy(std::size_t index) const {
     const FieldValue& value = type_->fields()[index].defaultValue;
-    if (const auto* nodes = std::get_if<MFNode>(&value)) return FieldValue{std::in_place_type<MFNode>, *nodes, memory_};
+    if (const auto* nodes = std::get_if<MFNode>(&value)) return FieldValue{std::in_place_type<MFNode>, *nodes, memory()};
     return value;
 }
 
@@ -121,12 +128,15 @@ void Node::setValue(std::size_t index, FieldValue value) {
     f.set = true;
 }
 
-static_assert(sizeof(Node) <= 48, "the Rare part keeps what few nodes have out of line");
+static_assert(sizeof(Node) <= 40, "the Rare part keeps what few nodes have out of line");
 
 const Node* Node::effective() const {
     const Node* n = this;
     // An expansion is acyclic by construction (the parser copies bodies), so this terminates.
-    while (n != nullptr && n->proto() != nullptr) n = n->rare_->expansion.empty() ? nullptr : n->rare_->expansion.front();
+    while (n != nullptr && n->proto() != nullptr) {
+        const MFNode& expansion = n->rarePart()->expansion;
+        n = expansion.empty() ? nullptr : expansion.front();
+    }
     return n;
 }
 

@@ -77,7 +77,7 @@ public:
     }
 
     /// For a PROTO instance: its declaration (else nullptr).
-    const ProtoDeclaration* proto() const { return rare_ != nullptr ? rare_->proto : nullptr; }
+    const ProtoDeclaration* proto() const { return rarePart() != nullptr ? rarePart()->proto : nullptr; }
     void setProto(const ProtoDeclaration* proto);
     /// For a PROTO instance, the expanded body (IS resolved); for an Inline, the
     /// root nodes of the loaded file. Empty otherwise.
@@ -102,24 +102,36 @@ private:
     StoredField& storedField(std::size_t index);
     /// Moves the stored fields into room for `capacity` of them.
     void growStored(std::size_t capacity);
-    /// What few nodes have, out of line so that every other node is 48 bytes instead of 112: a
+    /// What few nodes have, out of line so that every other node is 40 bytes instead of 112: a
     /// 100k-node world spent most of its load clearing fresh pages (bench/RESULTS.md).
     struct Rare {
+        explicit Rare(std::pmr::memory_resource* nodeMemory) : memory{nodeMemory} {}
+        std::pmr::memory_resource* memory;  ///< The node's memory, which holds this part too.
         std::string defName;
         const ProtoDeclaration* proto = nullptr;
         MFNode expansion;
     };
     /// The node's Rare part, created on first use.
     Rare& rare();
+    /// The Rare part, or nullptr while there is none.
+    Rare* rarePart() const {
+        return (memoryOrRare_ & kHasRare) != 0 ? reinterpret_cast<Rare*>(memoryOrRare_ & ~kHasRare) : nullptr;
+    }
+    /// Holds the stored fields and the Rare part.
+    std::pmr::memory_resource* memory() const {
+        const Rare* rare = rarePart();
+        return rare != nullptr ? rare->memory : reinterpret_cast<std::pmr::memory_resource*>(memoryOrRare_);
+    }
 
     const NodeType* type_;
     core::SourceLoc loc_;
-    /// Holds the stored fields and the Rare part.
-    std::pmr::memory_resource* memory_;
     StoredField* stored_ = nullptr;
     std::uint32_t storedCount_ = 0;
     std::uint32_t storedCapacity_ = 0;
-    Rare* rare_ = nullptr;
+    /// The node's memory, or with kHasRare set its Rare part (which holds the memory): one word
+    /// for what every node needs and what few nodes have. Both are at least 8-byte aligned.
+    std::uintptr_t memoryOrRare_;
+    static constexpr std::uintptr_t kHasRare = 1;
 };
 
 }  // namespace bumpview::nodes
