@@ -29,7 +29,8 @@ public:
     /// errors). Producers poll it for every node and statement, so it is a flag, not a virtual call.
     bool shouldStop() const { return stopped_.load(std::memory_order_relaxed); }
     /// Asks the producers to stop at their next check (a load checks at every node, field and
-    /// statement). Safe to call from any thread, for example to cancel a load from a user interface.
+    /// statement; its scene then holds what was read before). Safe to call from any thread, for
+    /// example to cancel a load from a user interface.
     void stop() { stopped_.store(true, std::memory_order_relaxed); }
 
     void error(SourceLoc loc, std::string message) { report({Severity::Error, loc, std::move(message)}); }
