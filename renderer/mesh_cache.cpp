@@ -9,13 +9,29 @@
 
 namespace bumpview::renderer {
 
-GpuMesh* MeshCache::find(const nodes::Node* geometry, const geometry::Requirements& requirements) {
+const MeshCache::Entry* MeshCache::entryFor(const nodes::Node* geometry,
+                                            const geometry::Requirements& requirements) const {
     auto [begin, end] = byNode_.equal_range(geometry);
     for (auto it = begin; it != end; ++it) {
-        Entry& entry = entries_[it->second];
-        if (entry.requirements == requirements) return entry.mesh.get();
+        const Entry& entry = entries_[it->second];
+        if (entry.requirements == requirements) return &entry;
     }
     return nullptr;
+}
+
+GpuMesh* MeshCache::find(const nodes::Node* geometry, const geometry::Requirements& requirements) {
+    const Entry* entry = entryFor(geometry, requirements);
+    return entry != nullptr ? entry->mesh.get() : nullptr;
+}
+
+bool MeshCache::contains(const nodes::Node* geometry, const geometry::Requirements& requirements) const {
+    return entryFor(geometry, requirements) != nullptr;
+}
+
+void MeshCache::addEmpty(const nodes::Node* geometry, const geometry::Requirements& requirements) {
+    BUMPVIEW_ASSERT(!contains(geometry, requirements), "renderer::MeshCache::addEmpty(): already cached");
+    entries_.push_back({geometry, requirements, nullptr});
+    byNode_.emplace(geometry, entries_.size() - 1);
 }
 
 namespace {
@@ -142,7 +158,7 @@ MeshCache::Block& MeshCache::blockFor(std::uint32_t layout, std::size_t vertices
 
 GpuMesh& MeshCache::upload(const nodes::Node* geometry, const geometry::Requirements& requirements,
                            const geometry::MeshData& mesh, Statistics& statistics) {
-    BUMPVIEW_ASSERT(find(geometry, requirements) == nullptr, "renderer::MeshCache::upload(): already cached");
+    BUMPVIEW_ASSERT(!contains(geometry, requirements), "renderer::MeshCache::upload(): already cached");
     BUMPVIEW_ASSERT(!mesh.positions.empty() && !mesh.indices.empty(),
                     "renderer::MeshCache::upload(): expected vertices and indices");
     const std::uint32_t layout = layoutOf(mesh);

@@ -13,7 +13,7 @@
 
 #include "core/assert.h"
 #include "core/diagnostics.h"
-#include "geometry/mesh_cache.h"
+#include "geometry/build_mesh.h"
 #include "internal/gl.h"
 #include "internal/mesh_cache.h"
 #include "internal/shader_sources.h"
@@ -108,8 +108,9 @@ struct Renderer::Impl {
     RendererOptions options;
     std::unique_ptr<Technique> technique;
     ProgramCache programs;
+    /// The uploaded meshes, one per geometry node and requirements. Their CPU side is built for
+    /// the upload and freed after it: nothing reads it again (a 100k-box world kept 100 MB of it).
     MeshCache meshes;
-    geometry::MeshCache cpuMeshes;
     std::unique_ptr<TextureCache> textures;
     Statistics statistics;
     const scene::WorldView* world = nullptr;
@@ -218,7 +219,6 @@ void Renderer::setLightRotation(const glm::quat& rotation) { impl_->lightRotatio
 const Statistics& Renderer::statistics() const {
     impl_->statistics.programsCompiled = impl_->programs.compiledCount();
     impl_->statistics.programsFailed = impl_->programs.failedCount();
-    impl_->statistics.meshesBuilt = impl_->cpuMeshes.statistics().meshesBuilt;
     return impl_->statistics;
 }
 
@@ -227,7 +227,6 @@ void Renderer::setWorld(const scene::WorldView& world, const core::SourceManager
     impl_->sources = &sources;
     impl_->textures = std::make_unique<TextureCache>(sources, *impl_->sink, impl_->options.flipGreen);
     impl_->meshes.clear();
-    impl_->cpuMeshes.clear();
     // A fresh technique: whatever it cached for the previous world's meshes goes.
     impl_->technique = makeTechnique(impl_->options.method, impl_->options.technique);
     impl_->autoTechniques.clear();
@@ -268,15 +267,19 @@ DrawItem Renderer::Impl::prepareShape(const scene::ShapeInstance& shape) {
 
     GpuMesh* mesh = meshes.find(shape.geometry, requirements);
     if (mesh == nullptr) {
+        if (meshes.contains(shape.geometry, requirements)) return item;  // built before, nothing to draw
         const auto geometryStart = Clock::now();
         // Text is laid out from its font's measurements, which geometry cannot read: its quads
         // come from the text cache, once per key like every other mesh.
-        geometry::MeshData textData;
-        if (plan.text != nullptr) textData = textures->texts().mesh(*plan.text, requirements, *sink);
-        const geometry::MeshData& data =
-            plan.text != nullptr ? textData : cpuMeshes.get(*shape.geometry, requirements, *sink);
+        const geometry::MeshData data = plan.text != nullptr
+                                            ? textures->texts().mesh(*plan.text, requirements, *sink)
+                                            : geometry::buildMesh(*shape.geometry, requirements, *sink);
+        if (plan.text == nullptr) ++statistics.meshesBuilt;
         statistics.geometrySeconds += secondsSince(geometryStart);
-        if (data.positions.empty() || data.indices.empty()) return item;
+        if (data.positions.empty() || data.indices.empty()) {
+            meshes.addEmpty(shape.geometry, requirements);
+            return item;
+        }
         const auto uploadStart = Clock::now();
         mesh = &meshes.upload(shape.geometry, requirements, data, statistics);
         statistics.uploadSeconds += secondsSince(uploadStart);

@@ -34,11 +34,16 @@ struct GpuMesh {
 /// block (spec/rendering.md "Uploads once"). Owns the buffers.
 class MeshCache {
 public:
-    /// The cached mesh, or nullptr when not uploaded yet.
+    /// The cached mesh, or nullptr when not uploaded yet or when the key has nothing to draw.
     GpuMesh* find(const nodes::Node* geometry, const geometry::Requirements& requirements);
+    /// Whether the key was uploaded or recorded as having nothing to draw.
+    bool contains(const nodes::Node* geometry, const geometry::Requirements& requirements) const;
     /// Uploads `mesh` under the key. Expects: not cached yet, a current context.
     GpuMesh& upload(const nodes::Node* geometry, const geometry::Requirements& requirements,
                     const geometry::MeshData& mesh, Statistics& statistics);
+    /// Records that the key's mesh is empty, so it is not built (and warned about) again.
+    /// Expects: not cached yet.
+    void addEmpty(const nodes::Node* geometry, const geometry::Requirements& requirements);
     void clear() {
         entries_.clear();
         byNode_.clear();
@@ -49,8 +54,9 @@ private:
     struct Entry {
         const nodes::Node* geometry;
         geometry::Requirements requirements;
-        std::unique_ptr<GpuMesh> mesh;
+        std::unique_ptr<GpuMesh> mesh;  ///< nullptr: nothing to draw.
     };
+    const Entry* entryFor(const nodes::Node* geometry, const geometry::Requirements& requirements) const;
     /// Storage shared by meshes of one layout: the attribute buffers (absent ones empty)
     /// hold `vertexCapacity` vertices, the index buffer `indexCapacity` indices.
     struct Block {

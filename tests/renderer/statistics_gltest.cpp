@@ -52,6 +52,29 @@ TEST(RendererStatistics, UsedGeometryIsBuiltAndUploadedOnce) {
     EXPECT_EQ(result.statistics.gpuBytes.indices, 36u * 4u);
 }
 
+// A geometry with nothing to draw (its one face has two vertices), reached by three shapes.
+constexpr const char* kEmptyFaceUsedThrice =
+    "#X3D V3.3 utf8\nPROFILE Interchange\n"
+    "Transform { children DEF S Shape { geometry DEF G IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0] }"
+    " coordIndex [0 1 -1] } } }\n"
+    "Transform { translation 2 0 0 children USE S }\n"
+    "Shape { geometry USE G }\n";
+
+TEST(RendererStatistics, GeometryWithNothingToDrawIsBuiltAndReportedOnce) {
+    if (!ensureGlContext()) return;
+    auto world = loadWorldString(kEmptyFaceUsedThrice);
+    ASSERT_EQ(world->world.shapes.size(), 3u) << world->messages();
+    ASSERT_EQ(world->diagnostics.warningCount(), 0u) << world->messages();
+    renderer::Renderer renderer(world->diagnostics);
+    renderer.setWorld(world->world, world->sources);
+    EXPECT_EQ(renderer.statistics().meshesBuilt, 1u);
+    EXPECT_EQ(renderer.statistics().meshesUploaded, 0u);
+    EXPECT_EQ(world->diagnostics.warningCount(), 1u) << world->messages();
+    renderer.setMethod(renderer::BumpMethod::Emboss);  // prepares every shape again
+    EXPECT_EQ(renderer.statistics().meshesBuilt, 1u);
+    EXPECT_EQ(world->diagnostics.warningCount(), 1u) << world->messages();
+}
+
 // Two different geometries of one vertex layout (positions + normals): the Box is behind
 // the camera, the Sphere is drawn from the second range of the shared buffers.
 constexpr const char* kBoxBehindAndSphere =
