@@ -33,6 +33,16 @@ const nodes::Node* nodeField(const nodes::Node& node, std::string_view field) {
     return value != nullptr ? effectiveOf(*value) : nullptr;
 }
 
+template <glm::length_t C, glm::length_t R>
+bool isFinite(const glm::mat<C, R, float>& m) {
+    for (glm::length_t c = 0; c < C; ++c)
+        for (glm::length_t r = 0; r < R; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+bool isFinite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
 std::string describe(const nodes::Node& node) {
     std::string out = "'" + node.type().name() + "'";
     if (!node.defName().empty()) out += " node '" + node.defName() + "'";
@@ -137,7 +147,17 @@ private:
         if (type.isA("X3DShapeNode")) {
             if (childVisible) addShape(node, worldFromLocal);
         } else if (type.isA("Transform")) {
-            traverseChildren(children(node), worldFromLocal * transformMatrix(node), childVisible, inInline);
+            const glm::mat4 childFromLocal = worldFromLocal * transformMatrix(node);
+            if (!isFinite(childFromLocal)) {
+                // Scales or translations that overflow single precision (1e30 inside 1e30) would put
+                // infinities into the bounds, and the default camera with them, drawing nothing.
+                reporter_.error(node, "transform",
+                                describe(node) + ": the transform is not finite (its scales or translations, with "
+                                                 "those of the transforms around it, overflow single precision); "
+                                                 "its children are skipped");
+                return;
+            }
+            traverseChildren(children(node), childFromLocal, childVisible, inInline);
         } else if (type.isA("Switch")) {
             const nodes::MFNode& all = children(node);
             const int choice = fieldOr<nodes::SFInt32>(node, "whichChoice", -1);
@@ -235,6 +255,12 @@ private:
         shape.worldFromLocal = worldFromLocal;
         shape.localBounds = geometryBounds(*shape.geometry);
         shape.worldBounds = shape.localBounds.transformed(worldFromLocal);
+        if (!shape.worldBounds.empty() && !(isFinite(shape.worldBounds.min) && isFinite(shape.worldBounds.max))) {
+            reporter_.error(node, "bounds",
+                            describe(node) + ": its bounds are not finite (its geometry, times its transform, overflows "
+                                             "single precision); it is skipped");
+            return;
+        }
         shape.lights = scopedLights_;
         shape.textureColorRule = textureColorRule_;
         resolveAppearanceInto(shape, reporter_);

@@ -224,6 +224,41 @@ TEST(Traversal, DeepNestingIsCutWithAnErrorInsteadOfOverflowingTheStack) {
     EXPECT_EQ(diagnostics.all()[0].message, "nodes are nested more than 256 levels deep; 'Group' is skipped");
 }
 
+TEST(Traversal, ATransformThatOverflowsIsSkippedWithAnError) {
+    SceneBuilder b;
+    nodes::Node& outer = b.root(b.make("Transform"));
+    outer.set("scale", nodes::SFVec3f(1e30f, 1e30f, 1e30f));
+    nodes::Node& inner = b.make("Transform");
+    inner.set("scale", nodes::SFVec3f(1e30f, 1e30f, 1e30f));
+    SceneBuilder::addChild(outer, inner);
+    SceneBuilder::addChild(inner, b.box());
+    b.root(b.box());
+    core::DiagnosticList diagnostics;
+    const WorldView view = buildWorldView(b.scene, diagnostics);
+    ASSERT_EQ(view.shapes.size(), 1u);  // the Box at the root, which the default camera frames
+    EXPECT_EQ(view.bounds.max, glm::vec3(1.0f));
+    ASSERT_EQ(diagnostics.all().size(), 1u);
+    EXPECT_EQ(diagnostics.all()[0].severity, core::Severity::Error);
+    EXPECT_EQ(diagnostics.all()[0].loc.offset, inner.loc().offset);
+    EXPECT_EQ(diagnostics.all()[0].message,
+              "'Transform': the transform is not finite (its scales or translations, with those of the transforms "
+              "around it, overflow single precision); its children are skipped");
+}
+
+TEST(Traversal, AShapeWhoseBoundsOverflowIsSkippedWithAnError) {
+    SceneBuilder b;
+    nodes::Node& big = b.root(b.make("Transform"));
+    big.set("scale", nodes::SFVec3f(1e30f, 1e30f, 1e30f));
+    SceneBuilder::addChild(big, b.box(1e30f));
+    core::DiagnosticList diagnostics;
+    const WorldView view = buildWorldView(b.scene, diagnostics);
+    EXPECT_TRUE(view.shapes.empty());
+    ASSERT_EQ(diagnostics.all().size(), 1u);
+    EXPECT_EQ(diagnostics.all()[0].message,
+              "'Shape': its bounds are not finite (its geometry, times its transform, overflows single precision); "
+              "it is skipped");
+}
+
 TEST(Traversal, ExponentialUseExpansionStopsWithAnError) {
     SceneBuilder b;
     nodes::Node* level = &b.box();
