@@ -279,8 +279,22 @@ private:
                                        quaternionOf(fieldOr<nodes::SFRotation>(node, "orientation", {})));
         v.centerOfRotation =
             glm::vec3(worldFromLocal * glm::vec4(fieldOr<nodes::SFVec3f>(node, "centerOfRotation", glm::vec3(0.0f)), 1.0f));
+        if (!isFinite(v.position) || !isFinite(v.centerOfRotation)) {
+            reporter_.error(node, "position",
+                            describe(node) + ": its position is not finite (with the transforms around it, it overflows "
+                                             "single precision); it is skipped");
+            return;
+        }
         v.nearDistance = fieldOr<nodes::SFFloat>(node, "nearDistance", v.nearDistance);
         v.farDistance = fieldOr<nodes::SFFloat>(node, "farDistance", v.farDistance);
+        if (v.nearDistance > 0.0f && v.farDistance > 0.0f && !(v.farDistance > v.nearDistance)) {
+            // The projection would map depth backwards and draw nothing.
+            reporter_.warning(node, "farDistance",
+                              "'farDistance' " + core::shortestDecimal(v.farDistance) + " is not greater than 'nearDistance' " +
+                                  core::shortestDecimal(v.nearDistance) + "; both are chosen from the world instead");
+            v.nearDistance = -1.0f;
+            v.farDistance = -1.0f;
+        }
         if (v.orthographic) {
             const nodes::MFFloat field = fieldOr<nodes::MFFloat>(node, "fieldOfView", {});
             if (field.size() == 4) {

@@ -346,6 +346,37 @@ TEST(Viewpoints, BadFieldOfViewIsReportedAndReplaced) {
               std::vector<std::string>{"'fieldOfView' must be in (0, pi), found -0.5; using the default 0.785398"});
 }
 
+TEST(Viewpoints, FarNotBeyondNearIsReportedAndBothAreChosenFromTheWorld) {
+    SceneBuilder b;
+    nodes::Node& v = b.root(b.make("Viewpoint"));
+    v.set("nearDistance", 10.0f);
+    v.set("farDistance", 1.0f);
+    core::DiagnosticList diagnostics;
+    const WorldView view = buildWorldView(b.scene, diagnostics);
+    EXPECT_EQ(view.viewpoints.at(0).nearDistance, -1.0f);
+    EXPECT_EQ(view.viewpoints.at(0).farDistance, -1.0f);
+    EXPECT_EQ(messages(diagnostics), std::vector<std::string>{"'farDistance' 1 is not greater than 'nearDistance' 10; "
+                                                              "both are chosen from the world instead"});
+}
+
+TEST(Viewpoints, AViewpointWhosePositionOverflowsIsSkippedWithAnError) {
+    SceneBuilder b;
+    nodes::Node& scaled = b.root(b.make("Transform"));
+    scaled.set("scale", nodes::SFVec3f(10.0f));
+    nodes::Node& far = b.make("Viewpoint");
+    far.set("position", nodes::SFVec3f(3e38f, 0.0f, 0.0f));
+    SceneBuilder::addChild(scaled, far);
+    b.root(b.make("Viewpoint"));
+    core::DiagnosticList diagnostics;
+    const WorldView view = buildWorldView(b.scene, diagnostics);
+    ASSERT_EQ(view.viewpoints.size(), 1u);
+    EXPECT_EQ(view.boundViewpoint, 0);
+    EXPECT_EQ(view.viewpoints[0].position, glm::vec3(0.0f, 0.0f, 10.0f));
+    EXPECT_EQ(messages(diagnostics),
+              std::vector<std::string>{"'Viewpoint': its position is not finite (with the transforms around it, it "
+                                       "overflows single precision); it is skipped"});
+}
+
 TEST(Bindables, FirstNavigationInfoAndBackgroundOutsideInlinesWin) {
     SceneBuilder b;
     nodes::Node& inlineNode = b.root(b.make("Inline"));
