@@ -134,4 +134,11 @@ private:
     static constexpr std::uintptr_t kHasRare = 1;
 };
 
+/// Field `field` of `node` as a T, or `fallback` when the node has no such field of type T.
+template <class T>
+T fieldOr(const Node& node, std::string_view field, T fallback) {
+    const T* value = node.find<T>(field);
+    return value != nullptr ? *value : fallback;
+}
+
 }  // namespace bumpview::nodes

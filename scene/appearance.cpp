@@ -27,6 +27,47 @@ bool OnceReporter::first(const nodes::Node& node, std::string_view kind) {
 
 namespace {
 
+std::string rangeText(float low, float high) {
+    return std::isinf(high) ? ">= " + core::shortestDecimal(low)
+                            : "in [" + core::shortestDecimal(low) + ", " + core::shortestDecimal(high) + "]";
+}
+
+std::string vec3Text(const glm::vec3& v) {
+    return core::shortestDecimal(v.x) + " " + core::shortestDecimal(v.y) + " " + core::shortestDecimal(v.z);
+}
+
+glm::vec3 clampedVec3(const nodes::Node& node, std::string_view name, const glm::vec3& value, float low, float high,
+                      OnceReporter& reporter) {
+    const glm::vec3 clamped = glm::clamp(value, glm::vec3(low), glm::vec3(high));
+    if (clamped != value)
+        reporter.warning(node, name, "'" + std::string{name} + "' must be " + rangeText(low, high) + ", found " +
+                                         vec3Text(value) + "; using " + vec3Text(clamped));
+    return clamped;
+}
+
+}  // namespace
+
+float rangedFloat(const nodes::Node& node, std::string_view name, float fallback, float low, float high,
+                  OnceReporter& reporter) {
+    const float value = fieldOr<nodes::SFFloat>(node, name, fallback);
+    const float clamped = std::clamp(value, low, high);
+    if (clamped != value)
+        reporter.warning(node, name, "'" + std::string{name} + "' must be " + rangeText(low, high) + ", found " +
+                                         core::shortestDecimal(value) + "; using " + core::shortestDecimal(clamped));
+    return clamped;
+}
+
+glm::vec3 rangedColor(const nodes::Node& node, std::string_view name, glm::vec3 fallback, OnceReporter& reporter) {
+    return clampedVec3(node, name, fieldOr<nodes::SFColor>(node, name, {fallback}).rgb, 0.0f, 1.0f, reporter);
+}
+
+glm::vec3 rangedVec3(const nodes::Node& node, std::string_view name, glm::vec3 fallback, float low, float high,
+                     OnceReporter& reporter) {
+    return clampedVec3(node, name, fieldOr<nodes::SFVec3f>(node, name, fallback), low, high, reporter);
+}
+
+namespace {
+
 constexpr std::array kModes = {
     "MODULATE",   "MODULATE2X",        "MODULATE4X",        "REPLACE",           "SUBTRACT",
     "ADD",        "ADDSIGNED",         "ADDSIGNED2X",       "ADDSMOOTH",         "BLENDDIFFUSEALPHA",
@@ -38,12 +79,6 @@ constexpr std::array kFunctions = {"", "COMPLEMENT", "ALPHAREPLICATE"};
 template <std::size_t N>
 bool contains(const std::array<const char*, N>& names, const std::string& value) {
     return std::any_of(names.begin(), names.end(), [&](const char* name) { return value == name; });
-}
-
-template <class T>
-T fieldOr(const nodes::Node& node, std::string_view field, T fallback) {
-    const T* value = node.find<T>(field);
-    return value != nullptr ? *value : fallback;
 }
 
 const nodes::Node* nodeField(const nodes::Node& node, std::string_view field) {
@@ -148,12 +183,13 @@ void resolveMaterialInto(MaterialInputs& m, const Context& c) {
     if (node == nullptr) return;
     const nodes::NodeType& type = node->type();
     m.node = node;
+    OnceReporter& reporter = *c.reporter;
     if (type.isA("Material")) {
         m.kind = MaterialKind::Material;
-        m.diffuseColor = fieldOr<nodes::SFColor>(*node, "diffuseColor", {m.diffuseColor}).rgb;
-        m.specularColor = fieldOr<nodes::SFColor>(*node, "specularColor", {m.specularColor}).rgb;
-        m.ambientIntensity = fieldOr<nodes::SFFloat>(*node, "ambientIntensity", m.ambientIntensity);
-        m.shininess = fieldOr<nodes::SFFloat>(*node, "shininess", m.shininess);
+        m.diffuseColor = rangedColor(*node, "diffuseColor", m.diffuseColor, reporter);
+        m.specularColor = rangedColor(*node, "specularColor", m.specularColor, reporter);
+        m.ambientIntensity = rangedFloat(*node, "ambientIntensity", m.ambientIntensity, 0.0f, 1.0f, reporter);
+        m.shininess = rangedFloat(*node, "shininess", m.shininess, 0.0f, 1.0f, reporter);
         m.diffuseTexture = materialTexture(c, *node, "diffuseTexture", "diffuseTextureMapping");
         m.specularTexture = materialTexture(c, *node, "specularTexture", "specularTextureMapping");
         m.ambientTexture = materialTexture(c, *node, "ambientTexture", "ambientTextureMapping");
@@ -161,9 +197,9 @@ void resolveMaterialInto(MaterialInputs& m, const Context& c) {
         m.occlusionTexture = materialTexture(c, *node, "occlusionTexture", "occlusionTextureMapping");
     } else if (type.isA("PhysicalMaterial")) {
         m.kind = MaterialKind::Physical;
-        m.baseColor = fieldOr<nodes::SFColor>(*node, "baseColor", {m.baseColor}).rgb;
-        m.metallic = fieldOr<nodes::SFFloat>(*node, "metallic", m.metallic);
-        m.roughness = fieldOr<nodes::SFFloat>(*node, "roughness", m.roughness);
+        m.baseColor = rangedColor(*node, "baseColor", m.baseColor, reporter);
+        m.metallic = rangedFloat(*node, "metallic", m.metallic, 0.0f, 1.0f, reporter);
+        m.roughness = rangedFloat(*node, "roughness", m.roughness, 0.0f, 1.0f, reporter);
         m.diffuseTexture = materialTexture(c, *node, "baseTexture", "baseTextureMapping");
         m.metallicRoughnessTexture =
             materialTexture(c, *node, "metallicRoughnessTexture", "metallicRoughnessTextureMapping");
@@ -174,10 +210,10 @@ void resolveMaterialInto(MaterialInputs& m, const Context& c) {
         m.node = nullptr;
         return;
     }
-    m.emissiveColor = fieldOr<nodes::SFColor>(*node, "emissiveColor", {m.emissiveColor}).rgb;
+    m.emissiveColor = rangedColor(*node, "emissiveColor", m.emissiveColor, reporter);
     m.emissiveTexture = materialTexture(c, *node, "emissiveTexture", "emissiveTextureMapping");
-    m.transparency = fieldOr<nodes::SFFloat>(*node, "transparency", m.transparency);
-    m.occlusionStrength = fieldOr<nodes::SFFloat>(*node, "occlusionStrength", m.occlusionStrength);
+    m.transparency = rangedFloat(*node, "transparency", m.transparency, 0.0f, 1.0f, reporter);
+    m.occlusionStrength = rangedFloat(*node, "occlusionStrength", m.occlusionStrength, 0.0f, 1.0f, reporter);
 }
 
 /// One part of a MultiTexture mode/source/function entry, already upper-cased; an empty

@@ -55,12 +55,6 @@ Bounds coordinateBounds(const nodes::Node* coord) {
     return out;
 }
 
-template <class T>
-T fieldOr(const nodes::Node& node, std::string_view field, T fallback) {
-    const T* value = node.find<T>(field);
-    return value != nullptr ? *value : fallback;
-}
-
 Bounds boxAround(const glm::vec3& halfExtent) {
     Bounds out;
     const glm::vec3 h = glm::abs(halfExtent);

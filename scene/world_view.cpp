@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -19,12 +20,6 @@
 namespace bumpview::scene {
 
 namespace {
-
-template <class T>
-T fieldOr(const nodes::Node& node, std::string_view field, T fallback) {
-    const T* value = node.find<T>(field);
-    return value != nullptr ? *value : fallback;
-}
 
 const nodes::Node* effectiveOf(const nodes::Node* node) { return node != nullptr ? node->effective() : nullptr; }
 
@@ -210,10 +205,12 @@ private:
             return;
         }
         light.node = &node;
-        light.color = fieldOr<nodes::SFColor>(node, "color", {light.color}).rgb;
-        light.intensity = fieldOr<nodes::SFFloat>(node, "intensity", light.intensity);
-        light.ambientIntensity = fieldOr<nodes::SFFloat>(node, "ambientIntensity", light.ambientIntensity);
-        light.attenuation = fieldOr<nodes::SFVec3f>(node, "attenuation", light.attenuation);
+        constexpr float kInfinity = std::numeric_limits<float>::infinity();
+        light.color = rangedColor(node, "color", light.color, reporter_);
+        // X3D 4 lets intensity exceed 1 (§17.4.1); VRML 2.0 and X3D 3 cap it there.
+        light.intensity = rangedFloat(node, "intensity", light.intensity, 0.0f, kInfinity, reporter_);
+        light.ambientIntensity = rangedFloat(node, "ambientIntensity", light.ambientIntensity, 0.0f, 1.0f, reporter_);
+        light.attenuation = rangedVec3(node, "attenuation", light.attenuation, 0.0f, kInfinity, reporter_);
         light.beamWidth = fieldOr<nodes::SFFloat>(node, "beamWidth", light.beamWidth);
         light.cutOffAngle = fieldOr<nodes::SFFloat>(node, "cutOffAngle", light.cutOffAngle);
         light.location = glm::vec3(worldFromLocal * glm::vec4(fieldOr<nodes::SFVec3f>(node, "location", glm::vec3(0.0f)), 1.0f));
@@ -226,7 +223,7 @@ private:
                                                      " is zero or not finite; using 0 0 -1");
             light.direction = glm::vec3(0.0f, 0.0f, -1.0f);
         }
-        light.radius = fieldOr<nodes::SFFloat>(node, "radius", light.radius) * largestAxisScale(worldFromLocal);
+        light.radius = rangedFloat(node, "radius", light.radius, 0.0f, kInfinity, reporter_) * largestAxisScale(worldFromLocal);
         // The registry declares X3D §17.4's per-type defaults (FALSE for DirectionalLight, TRUE
         // for PointLight and SpotLight); VRML 2.0 has no such field and behaves the same way.
         light.global = fieldOr<nodes::SFBool>(node, "global", light.kind != LightInstance::Kind::Directional);

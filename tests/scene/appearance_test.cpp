@@ -44,6 +44,50 @@ TEST(Material, NoMaterialMeansUnlitAndPhongFieldsAreCopied) {
     EXPECT_EQ(r->view.shapes[1].requirements.texCoordSets, 0);
 }
 
+TEST(Material, ValuesOutsideTheirRangesAreClampedAndReportedOncePerNode) {
+    SceneBuilder b;
+    nodes::Node& material = b.make("Material");
+    material.set("diffuseColor", nodes::SFColor{glm::vec3(5, -1, 0.5f)});
+    material.set("shininess", -5.0f);
+    material.set("transparency", 2.0f);
+    nodes::Node& appearance = b.make("Appearance");
+    appearance.set<nodes::SFNode>("material", &material);
+    b.root(b.box(2.0f, &appearance));
+    b.root(b.box(1.0f, &appearance));  // the same Material again: no second report
+
+    const auto r = build(b.scene);
+    ASSERT_EQ(r->view.shapes.size(), 2u);
+    for (const ShapeInstance& shape : r->view.shapes) {
+        EXPECT_EQ(shape.material.diffuseColor, glm::vec3(1, 0, 0.5f));
+        EXPECT_EQ(shape.material.shininess, 0.0f);
+        EXPECT_EQ(shape.material.transparency, 1.0f);
+    }
+    EXPECT_EQ(messages(r->diagnostics), (Messages{"'diffuseColor' must be in [0, 1], found 5 -1 0.5; using 1 0 0.5",
+                                                  "'shininess' must be in [0, 1], found -5; using 0",
+                                                  "'transparency' must be in [0, 1], found 2; using 1"}));
+}
+
+TEST(Lights, NegativeIntensityAndAttenuationAreClampedAndReported) {
+    SceneBuilder b;
+    nodes::Node& light = b.root(b.make("PointLight"));
+    light.set("intensity", -1.0f);
+    light.set("attenuation", nodes::SFVec3f(-1, 0, 2));
+    light.set("color", nodes::SFColor{glm::vec3(0.5f, 2, 0)});
+    nodes::Node& bright = b.root(b.make("DirectionalLight"));
+    bright.set("intensity", 3.0f);  // X3D 4 allows intensities above 1
+    b.root(b.box());
+
+    const auto r = build(b.scene);
+    ASSERT_EQ(r->view.lights.size(), 2u);
+    EXPECT_EQ(r->view.lights[0].intensity, 0.0f);
+    EXPECT_EQ(r->view.lights[0].attenuation, glm::vec3(0, 0, 2));
+    EXPECT_EQ(r->view.lights[0].color, glm::vec3(0.5f, 1, 0));
+    EXPECT_EQ(r->view.lights[1].intensity, 3.0f);
+    EXPECT_EQ(messages(r->diagnostics), (Messages{"'color' must be in [0, 1], found 0.5 2 0; using 0.5 1 0",
+                                                  "'intensity' must be >= 0, found -1; using 0",
+                                                  "'attenuation' must be >= 0, found -1 0 2; using 0 0 2"}));
+}
+
 TEST(Material, AlphaModeOverridesTransparency) {
     SceneBuilder b;
     nodes::Node& material = b.make("Material");
