@@ -207,13 +207,19 @@ private:
         light.node = &node;
         constexpr float kInfinity = std::numeric_limits<float>::infinity();
         light.color = rangedColor(node, "color", light.color, reporter_);
-        // X3D 4 lets intensity exceed 1 (§17.4.1); VRML 2.0 and X3D 3 cap it there.
+        // X3D 4 lets intensity exceed 1 (§17.4.1); an older file's intensity above 1 is drawn as given.
         light.intensity = rangedFloat(node, "intensity", light.intensity, 0.0f, kInfinity, reporter_);
         light.ambientIntensity = rangedFloat(node, "ambientIntensity", light.ambientIntensity, 0.0f, 1.0f, reporter_);
         light.attenuation = rangedVec3(node, "attenuation", light.attenuation, 0.0f, kInfinity, reporter_);
         light.beamWidth = fieldOr<nodes::SFFloat>(node, "beamWidth", light.beamWidth);
         light.cutOffAngle = fieldOr<nodes::SFFloat>(node, "cutOffAngle", light.cutOffAngle);
         light.location = glm::vec3(worldFromLocal * glm::vec4(fieldOr<nodes::SFVec3f>(node, "location", glm::vec3(0.0f)), 1.0f));
+        if (light.kind != LightInstance::Kind::Directional && !isFinite(light.location)) {
+            reporter_.error(node, "location",
+                            describe(node) + ": its location is not finite (with the transforms around it, it overflows "
+                                             "single precision); it is skipped");
+            return;
+        }
         const glm::vec3 direction = glm::mat3(worldFromLocal) * fieldOr<nodes::SFVec3f>(node, "direction", light.direction);
         const float length = glm::length(direction);
         if (length > 0.0f && std::isfinite(length)) {

@@ -88,6 +88,22 @@ TEST(Lights, NegativeIntensityAndAttenuationAreClampedAndReported) {
                                                   "'attenuation' must be >= 0, found -1 0 2; using 0 0 2"}));
 }
 
+TEST(Lights, ALightWhoseLocationOverflowsIsSkippedWithAnError) {
+    SceneBuilder b;
+    nodes::Node& scaled = b.root(b.make("Transform"));
+    scaled.set("scale", nodes::SFVec3f(10.0f));
+    nodes::Node& light = b.make("PointLight");
+    light.set("location", nodes::SFVec3f(3e38f, 0.0f, 0.0f));
+    SceneBuilder::addChild(scaled, light);
+    SceneBuilder::addChild(scaled, b.box());
+
+    const auto r = build(b.scene);
+    EXPECT_TRUE(r->view.lights.empty());
+    EXPECT_EQ(r->view.shapes.size(), 1u);
+    EXPECT_EQ(messages(r->diagnostics), (Messages{"'PointLight': its location is not finite (with the transforms around "
+                                                  "it, it overflows single precision); it is skipped"}));
+}
+
 TEST(Material, AlphaModeOverridesTransparency) {
     SceneBuilder b;
     nodes::Node& material = b.make("Material");
