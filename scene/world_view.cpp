@@ -348,7 +348,29 @@ private:
             reporter_.warning(node, "groundAngle", "'groundColor' needs one more value than 'groundAngle' (" +
                                                        std::to_string(b.groundAngle.size()) + "), found " +
                                                        std::to_string(b.groundColor.size()));
+        // pi and pi/2 as files write them (1.5708 is above the float nearest pi/2).
+        orderAngles(node, "skyAngle", b.skyAngle, 3.1416f);
+        orderAngles(node, "groundAngle", b.groundAngle, 1.5708f);
         view_.background = std::move(b);
+    }
+
+    /// §24.2.1: the angles increase from 0 (straight up for the sky, down for the ground) to at
+    /// most `high`. Others are reported and each is raised to the one before and clamped, so the
+    /// bands the renderer draws stay in order.
+    void orderAngles(const nodes::Node& node, const char* field, std::vector<float>& angles, float high) {
+        std::vector<float> ordered = angles;
+        float floor = 0.0f;
+        for (float& angle : ordered) floor = angle = std::clamp(angle, floor, high);
+        if (ordered == angles) return;
+        const auto text = [](const std::vector<float>& values) {
+            std::string out;
+            for (const float v : values) out += (out.empty() ? "" : " ") + core::shortestDecimal(v);
+            return out;
+        };
+        reporter_.warning(node, std::string{field} + "-order",
+                          "'" + std::string{field} + "' must increase from 0 to at most " + core::shortestDecimal(high) +
+                              ", found " + text(angles) + "; using " + text(ordered));
+        angles = std::move(ordered);
     }
 
     core::DiagnosticSink& sink_;

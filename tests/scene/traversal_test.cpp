@@ -403,6 +403,23 @@ TEST(Bindables, FirstNavigationInfoAndBackgroundOutsideInlinesWin) {
     EXPECT_EQ(view.background->skyAngle, std::vector<float>{1.5f});
 }
 
+TEST(Bindables, BackgroundAnglesOutOfOrderAreReportedAndOrdered) {
+    SceneBuilder b;
+    nodes::Node& background = b.root(b.make("Background"));
+    background.set("skyColor", nodes::MFColor{{glm::vec3(0, 0, 1)}, {glm::vec3(1, 0, 0)}, {glm::vec3(0, 1, 0)}});
+    background.set("skyAngle", nodes::MFFloat{1.2f, 0.5f});
+    background.set("groundColor", nodes::MFColor{{glm::vec3(0.2f)}, {glm::vec3(0.4f)}});
+    background.set("groundAngle", nodes::MFFloat{2.0f});
+    core::DiagnosticList diagnostics;
+    const WorldView view = buildWorldView(b.scene, diagnostics);
+    ASSERT_TRUE(view.background.has_value());
+    EXPECT_EQ(view.background->skyAngle, (std::vector<float>{1.2f, 1.2f}));
+    EXPECT_EQ(view.background->groundAngle, std::vector<float>{1.5708f});
+    EXPECT_EQ(messages(diagnostics),
+              (std::vector<std::string>{"'skyAngle' must increase from 0 to at most 3.1416, found 1.2 0.5; using 1.2 1.2",
+                                        "'groundAngle' must increase from 0 to at most 1.5708, found 2; using 1.5708"}));
+}
+
 TEST(Bindables, DefaultsWithoutNavigationInfo) {
     SceneBuilder b;
     core::DiagnosticList diagnostics;
