@@ -12,4 +12,4 @@ target_include_directories(bumpview_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bumpview>)
 find_package(Threads REQUIRED)
-target_link_libraries(bumpview_core PRIVATE Threads::Threads ${CMAKE_DL_LIBS} bumpview::warnings bumpview::fuzz_coverage)
+target_link_libraries(bumpview_core PUBLIC glm::glm PRIVATE Threads::Threads ${CMAKE_DL_LIBS} bumpview::warnings bumpview::fuzz_coverage)

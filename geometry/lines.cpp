@@ -4,6 +4,7 @@
 #include <cmath>
 #include <span>
 
+#include "core/finite.h"
 #include "geometry/build_context.h"
 #include "geometry/limits.h"
 
@@ -76,12 +77,11 @@ public:
 private:
     static constexpr std::uint32_t kNone = ~0u;
     glm::vec4 color(std::int32_t i) {
-        if (i >= 0 && static_cast<std::size_t>(i) < colors_.size() && isFinite(colors_[static_cast<std::size_t>(i)]))
+        if (i >= 0 && static_cast<std::size_t>(i) < colors_.size() && core::isFinite(colors_[static_cast<std::size_t>(i)]))
             return colors_[static_cast<std::size_t>(i)];
         ++missingColors_;
         return glm::vec4{1.0f};
     }
-    static bool isFinite(glm::vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
 
     const BuildContext& context_;
     const Points& points_;

@@ -11,11 +11,11 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "core/finite.h"
+
 namespace bumpview::geometry::detail {
 
-inline bool isFinite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
-inline bool isFinite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-inline bool isFinite(glm::vec4 v) { return isFinite(glm::vec3{v}) && std::isfinite(v.w); }
+using core::isFinite;
 
 /// v / |v|, or `fallback` when v is zero or not finite. Scales first, so huge
 /// vectors whose squared length would overflow still normalize.

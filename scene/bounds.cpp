@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/diagnostics.h"
+#include "core/finite.h"
 #include "nodes/node.h"
 #include "scene/text_layout.h"
 
@@ -37,11 +38,9 @@ Bounds Bounds::transformed(const glm::mat4& matrix) const {
 
 namespace {
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 // Non-finite points are bad input; they would poison every box they touch, so they are skipped.
 void addFinite(Bounds& bounds, const glm::vec3& point) {
-    if (finite(point)) bounds.add(point);
+    if (core::isFinite(point)) bounds.add(point);
 }
 
 Bounds coordinateBounds(const nodes::Node* coord) {
@@ -58,7 +57,7 @@ Bounds coordinateBounds(const nodes::Node* coord) {
 Bounds boxAround(const glm::vec3& halfExtent) {
     Bounds out;
     const glm::vec3 h = glm::abs(halfExtent);
-    if (!finite(h)) return out;
+    if (!core::isFinite(h)) return out;
     out.add(-h);
     out.add(h);
     return out;
@@ -108,7 +107,7 @@ Bounds extrusionBounds(const nodes::Node& extrusion) {
             if (std::isfinite(s.x) && std::isfinite(s.y)) largestScale = std::max({largestScale, std::abs(s.x), std::abs(s.y)});
     const glm::vec3 grow{radius * largestScale};
     for (const glm::vec3& p : *spine) {
-        if (!finite(p)) continue;
+        if (!core::isFinite(p)) continue;
         out.add(p - grow);
         out.add(p + grow);
     }

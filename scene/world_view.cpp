@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/diagnostics.h"
+#include "core/finite.h"
 #include "core/shortest_decimal.h"
 #include "nodes/node.h"
 #include "nodes/scene.h"
@@ -27,16 +28,6 @@ const nodes::Node* nodeField(const nodes::Node& node, std::string_view field) {
     const nodes::SFNode* value = node.find<nodes::SFNode>(field);
     return value != nullptr ? effectiveOf(*value) : nullptr;
 }
-
-template <glm::length_t C, glm::length_t R>
-bool isFinite(const glm::mat<C, R, float>& m) {
-    for (glm::length_t c = 0; c < C; ++c)
-        for (glm::length_t r = 0; r < R; ++r)
-            if (!std::isfinite(m[c][r])) return false;
-    return true;
-}
-
-bool isFinite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 std::string describe(const nodes::Node& node) {
     std::string out = "'" + node.type().name() + "'";
@@ -143,7 +134,7 @@ private:
             if (childVisible) addShape(node, worldFromLocal);
         } else if (type.isA("Transform")) {
             const glm::mat4 childFromLocal = worldFromLocal * transformMatrix(node);
-            if (!isFinite(childFromLocal)) {
+            if (!core::isFinite(childFromLocal)) {
                 // Scales or translations that overflow single precision (1e30 inside 1e30) would put
                 // infinities into the bounds, and the default camera with them, drawing nothing.
                 reporter_.error(node, "transform",
@@ -214,7 +205,7 @@ private:
         light.beamWidth = fieldOr<nodes::SFFloat>(node, "beamWidth", light.beamWidth);
         light.cutOffAngle = fieldOr<nodes::SFFloat>(node, "cutOffAngle", light.cutOffAngle);
         light.location = glm::vec3(worldFromLocal * glm::vec4(fieldOr<nodes::SFVec3f>(node, "location", glm::vec3(0.0f)), 1.0f));
-        if (light.kind != LightInstance::Kind::Directional && !isFinite(light.location)) {
+        if (light.kind != LightInstance::Kind::Directional && !core::isFinite(light.location)) {
             reporter_.error(node, "location",
                             describe(node) + ": its location is not finite (with the transforms around it, it overflows "
                                              "single precision); it is skipped");
@@ -258,7 +249,7 @@ private:
         shape.worldFromLocal = worldFromLocal;
         shape.localBounds = geometryBounds(*shape.geometry);
         shape.worldBounds = shape.localBounds.transformed(worldFromLocal);
-        if (!shape.worldBounds.empty() && !(isFinite(shape.worldBounds.min) && isFinite(shape.worldBounds.max))) {
+        if (!shape.worldBounds.empty() && !(core::isFinite(shape.worldBounds.min) && core::isFinite(shape.worldBounds.max))) {
             reporter_.error(node, "bounds",
                             describe(node) + ": its bounds are not finite (its geometry, times its transform, overflows "
                                              "single precision); it is skipped");
@@ -282,7 +273,7 @@ private:
                                        quaternionOf(fieldOr<nodes::SFRotation>(node, "orientation", {})));
         v.centerOfRotation =
             glm::vec3(worldFromLocal * glm::vec4(fieldOr<nodes::SFVec3f>(node, "centerOfRotation", glm::vec3(0.0f)), 1.0f));
-        if (!isFinite(v.position) || !isFinite(v.centerOfRotation)) {
+        if (!core::isFinite(v.position) || !core::isFinite(v.centerOfRotation)) {
             reporter_.error(node, "position",
                             describe(node) + ": its position is not finite (with the transforms around it, it overflows "
                                              "single precision); it is skipped");
@@ -362,14 +353,9 @@ private:
         float floor = 0.0f;
         for (float& angle : ordered) floor = angle = std::clamp(angle, floor, high);
         if (ordered == angles) return;
-        const auto text = [](const std::vector<float>& values) {
-            std::string out;
-            for (const float v : values) out += (out.empty() ? "" : " ") + core::shortestDecimal(v);
-            return out;
-        };
         reporter_.warning(node, std::string{field} + "-order",
                           "'" + std::string{field} + "' must increase from 0 to at most " + core::shortestDecimal(high) +
-                              ", found " + text(angles) + "; using " + text(ordered));
+                              ", found " + core::shortestDecimals(angles) + "; using " + core::shortestDecimals(ordered));
         angles = std::move(ordered);
     }
 
