@@ -20,4 +20,13 @@ std::string shortest(T value) {
 std::string shortestDecimal(float value) { return shortest(value); }
 std::string shortestDecimal(double value) { return shortest(value); }
 
+std::string shortestDecimals(std::span<const float> values) {
+    std::string out;
+    for (const float value : values) {
+        if (!out.empty()) out += ' ';
+        out += shortest(value);
+    }
+    return out;
+}
+
 }  // namespace bumpview::core

@@ -722,15 +722,13 @@ const char* ValueParser::readRestInParallel(const char* here, std::vector<T>& ou
 
 template <std::size_t I>
 bool ValueParser::parseAlternative(FieldValue& out) {
-    if constexpr (I % 2 == 1) {
-        auto& stored = out.emplace<I>();
-        if constexpr (requires { stored.get(); }) return readMulti(stored.get());
-        else return readMulti(stored);
-    } else {
-        auto& stored = out.emplace<I>();
-        if constexpr (requires { stored.get(); }) return readValue(stored.get());
-        else return readValue(stored);
-    }
+    auto& stored = out.emplace<I>();
+    auto& value = [&]() -> auto& {  // the value itself, inside its box for the boxed alternatives
+        if constexpr (requires { stored.get(); }) return stored.get();
+        else return stored;
+    }();
+    if constexpr (I % 2 == 1) return readMulti(value);
+    else return readValue(value);
 }
 
 bool ValueParser::parse(FieldType type, std::string_view fieldName, FieldValue& out) {

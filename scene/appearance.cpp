@@ -32,16 +32,12 @@ std::string rangeText(float low, float high) {
                             : "in [" + core::shortestDecimal(low) + ", " + core::shortestDecimal(high) + "]";
 }
 
-std::string vec3Text(const glm::vec3& v) {
-    return core::shortestDecimal(v.x) + " " + core::shortestDecimal(v.y) + " " + core::shortestDecimal(v.z);
-}
-
 glm::vec3 clampedVec3(const nodes::Node& node, std::string_view name, const glm::vec3& value, float low, float high,
                       OnceReporter& reporter) {
     const glm::vec3 clamped = glm::clamp(value, glm::vec3(low), glm::vec3(high));
     if (clamped != value)
         reporter.warning(node, name, "'" + std::string{name} + "' must be " + rangeText(low, high) + ", found " +
-                                         vec3Text(value) + "; using " + vec3Text(clamped));
+                                         core::shortestDecimals({&value.x, 3}) + "; using " + core::shortestDecimals({&clamped.x, 3}));
     return clamped;
 }
 
